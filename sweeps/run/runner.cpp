@@ -3,6 +3,7 @@
 #include "engine/solver/simulate.hpp"
 #include "partial_file.hpp"
 #include "prefix_scan.hpp"
+#include "../table/aggregate.hpp"
 #include "../table/csv.hpp"
 
 #include <tbb/global_control.h>
@@ -122,6 +123,7 @@ struct LazyFile {
 /// A point's rows as text, made by the worker that ran the point, so that the in-order stage
 /// only appends bytes.
 struct PointRows {
+    std::vector<std::string> fields;  ///< its cells of points.csv, for the tables
     std::string points;  ///< its row of points.csv
     std::string field;   ///< its rows of field.csv (none for a failed point)
     std::string curve;
@@ -134,7 +136,8 @@ struct PointRows {
 PointRows format_rows(const PointRecord& record)
 {
     PointRows rows;
-    rows.points = csv_row(points_fields(record));
+    rows.fields = points_fields(record);
+    rows.points = csv_row(rows.fields);
     rows.field_requested = record.field_requested;
     rows.curve_requested = record.curve_requested;
     if (record.field_requested) {
@@ -263,14 +266,33 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
         return summary;
     }
 
+    const std::vector<std::string> header = points_header(expansion.paths());
+    const std::size_t status_column = column_of(header, "status");
+    const std::size_t plan_column = column_of(header, "plan");
+
+    // A whole run builds its tables from the rows as they are appended (a shard's come from the
+    // merged file). A table that cannot take a row stops only the tables, not the run.
+    std::optional<TableBuilder> tables;
+    if (!options.shard) {
+        tables.emplace(config.tables, header, (dir / points_name).string());
+    }
+    long table_line = 1;  // the last line of points.csv the tables have seen
+    auto add_to_tables = [&](const std::vector<std::string>& fields) {
+        if (!tables) {
+            return;
+        }
+        try {
+            tables->add(fields, ++table_line);
+        } catch (const std::exception& error) {
+            summary.tables_error = error.what();
+            tables.reset();
+        }
+    };
+
     create_output_directory(dir);
     if (options.resume) {
         reopen_unfinished(dir);
     }
-
-    const std::vector<std::string> header = points_header(expansion.paths());
-    const std::size_t status_column = column_of(header, "status");
-    const std::size_t plan_column = column_of(header, "plan");
 
     PartialFile points;
     LazyFile field{dir, field_name, header_of(field_columns), {}};
@@ -287,6 +309,7 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
                     return false;
                 }
                 ++kept;
+                add_to_tables(row);
                 summary.failures += row[status_column] == "ok" ? 0 : 1;
                 ++summary.plans[row[plan_column]];
                 return true;
@@ -383,6 +406,7 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
                             write_failed.store(true);
                             return;
                         }
+                        add_to_tables(rows.fields);
                         summary.failures += rows.ok ? 0 : 1;
                         ++summary.plans[rows.plan];
                         ++written;
@@ -420,6 +444,13 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     manifest.shard = options.shard;
     manifest.plans = summary.plans;
     write_file_aside(dir, manifest_name, manifest_text(manifest));
+    if (tables) {
+        try {
+            tables->write(dir);
+        } catch (const std::exception& error) {
+            summary.tables_error = error.what();
+        }
+    }
     return summary;
 }
 

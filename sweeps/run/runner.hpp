@@ -9,10 +9,14 @@
 ///   number of threads, shards (after merge) or resumes, the *_ms columns aside.
 /// - Memory is bounded by the number of points in flight (a few per thread), not by the sweep.
 /// - Every per-point step runs on the worker threads, the rows' text included; the one in-order
-///   stage only appends each point's bytes to its files, in point order.
+///   stage only appends each point's bytes to its files and its cells to the tables, in point
+///   order.
 /// - A file appears under its final name only when whole (see partial_file.hpp); manifest.json
-///   is written last and marks the directory as finished.
+///   is written after the points' files and marks the directory as finished.
 /// - One failing point is one row with its status and message, never a failed sweep.
+/// - A whole run (not a shard) writes its tables and summary.csv after the manifest, built from
+///   the rows as they are appended (the kept rows of a resumed run included): the bytes
+///   write_tables would make from the finished points.csv, without reading it back.
 
 #include "../config/config.hpp"
 #include "../expand/expand.hpp"
@@ -60,11 +64,15 @@ struct RunSummary {
     unsigned threads = 0;
     bool interrupted = false;        ///< stopped early: the partial files hold the rows written
     bool already_complete = false;   ///< --resume found a finished run of the same config
+    /// Why the tables (write_tables of table/aggregate.hpp) of a whole run were not written, or
+    /// empty when they were; points.csv and the manifest are complete either way.
+    std::string tables_error;
     std::map<std::string, std::size_t> plans;
 };
 
 /// Runs the sweep. `config` must be checked (load_config); nothing is created before the output
-/// directory has been found free (or resumable).
+/// directory has been found free (or resumable). A finished run found by --resume is left as it
+/// is (already_complete; its tables are not rewritten).
 /// Throws OutputExists when out_dir holds a finished or partial run and resume is false (or when
 /// resuming a finished run of another config), OutputBusy when another process is writing there,
 /// IoError when a file cannot be created or written (the partial files then keep the rows so far).

@@ -350,6 +350,61 @@ void check_tables(const std::vector<TableSpec>& tables, const std::vector<std::s
     }
 }
 
+struct TableBuilder::State {
+    State(const std::vector<TableSpec>& tables, const std::vector<std::string>& names, std::string file)
+        : header(make_header(names, std::move(file))), summary(header)
+    {
+        pivots.reserve(tables.size());
+        for (const auto& table : tables) {
+            pivots.emplace_back(table, header);
+        }
+        status_column = header.find("status");
+    }
+
+    static Header make_header(const std::vector<std::string>& names, std::string file)
+    {
+        Header header;
+        header.file = std::move(file);
+        index_header(header, names);
+        return header;
+    }
+
+    Header header;
+    std::vector<Pivot> pivots;
+    Summary summary;
+    std::size_t status_column = npos;
+};
+
+TableBuilder::TableBuilder(const std::vector<TableSpec>& tables, const std::vector<std::string>& header,
+                           std::string file)
+{
+    check_names(tables);
+    m_state = std::make_unique<State>(tables, header, std::move(file));
+}
+
+TableBuilder::TableBuilder(TableBuilder&&) noexcept = default;
+TableBuilder& TableBuilder::operator=(TableBuilder&&) noexcept = default;
+TableBuilder::~TableBuilder() = default;
+
+void TableBuilder::add(const std::vector<std::string>& fields, long line)
+{
+    State& state = *m_state;
+    const bool ok = fields[state.status_column] == "ok";
+    for (auto& pivot : state.pivots) {
+        pivot.add(fields, ok, state.header.file, line);
+    }
+    state.summary.add(fields, ok);
+}
+
+void TableBuilder::write(const std::filesystem::path& out_dir) const
+{
+    create_output_directory(out_dir);
+    for (const auto& pivot : m_state->pivots) {
+        write_file_aside(out_dir, pivot.spec().name + ".csv", pivot.render());
+    }
+    write_file_aside(out_dir, "summary.csv", m_state->summary.render());
+}
+
 void write_tables(const std::vector<TableSpec>& tables, const std::filesystem::path& points_csv,
                   const std::filesystem::path& out_dir)
 {
@@ -358,8 +413,7 @@ void write_tables(const std::vector<TableSpec>& tables, const std::filesystem::p
     if (!in) {
         throw std::runtime_error("cannot open " + points_csv.string());
     }
-    Header header;
-    header.file = points_csv.string();
+    const std::string file = points_csv.string();
     CsvReader reader(in);
     std::vector<std::string> fields;
     try {
@@ -367,47 +421,29 @@ void write_tables(const std::vector<TableSpec>& tables, const std::filesystem::p
             throw std::runtime_error("is empty; expected a header line");
         }
     } catch (const std::runtime_error& error) {
-        throw std::runtime_error(header.file + ": " + error.what());
+        throw std::runtime_error(file + ": " + error.what());
     }
-    index_header(header, fields);
-    const std::size_t status_column = header.find("status");
-
-    std::vector<Pivot> pivots;
-    pivots.reserve(tables.size());
-    for (const auto& table : tables) {
-        pivots.emplace_back(table, header);
-    }
-    Summary summary(header);
-
+    const std::size_t columns = fields.size();
+    TableBuilder builder(tables, fields, file);
     for (;;) {
         try {
             if (!reader.next(fields)) {
                 break;
             }
         } catch (const std::runtime_error& error) {
-            throw std::runtime_error(header.file + ": " + error.what());
+            throw std::runtime_error(file + ": " + error.what());
         }
-        const std::string where = header.file + ":" + std::to_string(reader.line());
-        if (fields.size() != header.names.size()) {
+        const std::string where = file + ":" + std::to_string(reader.line());
+        if (fields.size() != columns) {
             throw std::runtime_error(where + ": " + std::to_string(fields.size()) +
-                                     " fields, the header has " +
-                                     std::to_string(header.names.size()));
+                                     " fields, the header has " + std::to_string(columns));
         }
         if (reader.last_unterminated()) {
             throw std::runtime_error(where + ": the last row has no line break (a torn write?)");
         }
-        const bool ok = fields[status_column] == "ok";
-        for (auto& pivot : pivots) {
-            pivot.add(fields, ok, header.file, reader.line());
-        }
-        summary.add(fields, ok);
+        builder.add(fields, reader.line());
     }
-
-    create_output_directory(out_dir);
-    for (const auto& pivot : pivots) {
-        write_file_aside(out_dir, pivot.spec().name + ".csv", pivot.render());
-    }
-    write_file_aside(out_dir, "summary.csv", summary.render());
+    builder.write(out_dir);
 }
 
 void write_tables(const Config& config, const std::filesystem::path& points_csv,

@@ -6,6 +6,7 @@
 #include "../config/config.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,31 @@ void write_tables(const Config& config, const std::filesystem::path& points_csv,
 /// "summary", another table). Throws IoError when a file cannot be written.
 void write_tables(const std::vector<TableSpec>& tables, const std::filesystem::path& points_csv,
                   const std::filesystem::path& out_dir);
+
+/// The tables of write_tables, accumulated one row of points.csv at a time, so that a run can
+/// build them from its rows as it appends them instead of reading the file back at the end. The
+/// same rows in the same order give the same bytes as write_tables on the file they make.
+class TableBuilder {
+public:
+    /// Checks the tables against `header` as write_tables does; `file` names points.csv in the
+    /// errors of add().
+    TableBuilder(const std::vector<TableSpec>& tables, const std::vector<std::string>& header,
+                 std::string file);
+    TableBuilder(TableBuilder&&) noexcept;
+    TableBuilder& operator=(TableBuilder&&) noexcept;
+    ~TableBuilder();
+
+    /// Adds one data row, `line` its line in the file (the header is line 1); `fields` has one
+    /// cell per header column. Throws std::runtime_error for a table value that is not a number.
+    void add(const std::vector<std::string>& fields, long line);
+
+    /// Writes NAME.csv for each table and summary.csv into out_dir (created if missing).
+    void write(const std::filesystem::path& out_dir) const;
+
+private:
+    struct State;
+    std::unique_ptr<State> m_state;
+};
 
 /// The checks write_tables makes before reading any row, against the header points.csv will have
 /// (points_header() of run/row.hpp), so that a run can refuse a bad table before it starts.

@@ -138,7 +138,11 @@ int run_command(const RunArgs& args)
                   << "stringbed: continue with: " << resume_hint(args.command_line, options.out_dir) << '\n';
         return exit_interrupted;
     }
-    if (!options.shard) {
+    if (!summary.tables_error.empty()) {
+        report_error("tables: " + summary.tables_error);
+        return exit_io;
+    }
+    if (summary.already_complete && !options.shard) {  // a run that stopped before its tables
         if (const int code = write_tables_or_report(*config, summary.dir); code != exit_ok) {
             return code;
         }

@@ -26,7 +26,7 @@ RunSummary run_into(const Config& config, const fs::path& dir, unsigned jobs, bo
 
 void check_same_results(const fs::path& a, const fs::path& b)
 {
-    for (const char* name : {"points.csv", "field.csv", "curve.csv"}) {
+    for (const char* name : {"points.csv", "field.csv", "curve.csv", "summary.csv"}) {
         CAPTURE(name);
         REQUIRE(fs::exists(a / name));
         REQUIRE(fs::exists(b / name));

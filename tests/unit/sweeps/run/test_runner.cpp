@@ -2,6 +2,7 @@
 #include "sweeps/expand/expand.hpp"
 #include "sweeps/run/partial_file.hpp"
 #include "sweeps/run/runner.hpp"
+#include "sweeps/table/aggregate.hpp"
 
 #include "engine/solver/simulate.hpp"
 
@@ -202,4 +203,54 @@ TEST_CASE("points run concurrently, at most --jobs at a time")
     CHECK(summary.threads == 3);
     CHECK(most.load() >= 2);
     CHECK(most.load() <= 3);
+}
+
+TEST_CASE("a whole run writes the tables write_tables makes from its points.csv")
+{
+    const Config config = small_config(
+        {R"(tables=[{"name": "by_tension", "value": "stiffness_N_per_mm", "rows": "scene.mains.tension_N",
+                     "columns": "scene.load.force_N", "reduce": "mean"},
+                    {"name": "slipped", "value": "slipped", "rows": "scene.load.angle_deg", "reduce": "max"}])"});
+    REQUIRE(config.tables.size() == 2);
+    TempDir dir;
+    const RunSummary summary = run_into(config, dir.path(), 2);
+    CHECK(summary.tables_error.empty());
+    TempDir again;
+    write_tables(config, dir / "points.csv", again.path());
+    for (const char* name : {"by_tension.csv", "slipped.csv", "summary.csv"}) {
+        CAPTURE(name);
+        REQUIRE(std::filesystem::exists(dir / name));
+        CHECK(read_text(dir / name) == read_text(again / name));
+    }
+    // One row per tension, one column per force; the collapsed 5000 N points have no mean.
+    CHECK(read_records(dir / "by_tension.csv").size() == 4);
+    CHECK(read_records(dir / "by_tension.csv")[0].size() == 4);
+}
+
+TEST_CASE("a table that cannot take a row stops the tables, not the run")
+{
+    // "plan" is text: its mean is refused at the first ok row, line 2 of points.csv.
+    const Config config = small_config(
+        {R"(tables=[{"name": "plans", "value": "plan", "rows": "scene.mains.tension_N", "reduce": "mean"}])"});
+    TempDir dir;
+    const RunSummary summary = run_into(config, dir.path(), 2);
+    CHECK_MESSAGE(summary.tables_error.find("points.csv:2: table \"plans\"") != std::string::npos,
+                  summary.tables_error);
+    CHECK(summary.points == 18);
+    CHECK(read_records(dir / "points.csv").size() == 19);
+    CHECK(std::filesystem::exists(dir / "manifest.json"));
+    CHECK_FALSE(std::filesystem::exists(dir / "plans.csv"));
+    CHECK_FALSE(std::filesystem::exists(dir / "summary.csv"));
+}
+
+TEST_CASE("a shard writes no tables: they come from the merged points.csv")
+{
+    const Config config = small_config();
+    TempDir dir;
+    RunOptions options;
+    options.out_dir = dir.path();
+    options.shard = Shard{0, 2};
+    const RunSummary summary = run_sweep(config, options);
+    CHECK(std::filesystem::exists(summary.dir / "points.csv"));
+    CHECK_FALSE(std::filesystem::exists(summary.dir / "summary.csv"));
 }

@@ -30,6 +30,14 @@ bool inside(double value, const StringLine& line) {
 }
 }  // namespace
 
+int crossing_count(const BedGeometry& bed) {
+    int count = 0;
+    for (const StringLine& main : bed.mains)
+        for (const StringLine& cross : bed.crosses)
+            count += inside(cross.position_mm, main) && inside(main.position_mm, cross) ? 1 : 0;
+    return count;
+}
+
 Topology build_topology(const BedGeometry& bed) {
     Topology t;
     t.mains = static_cast<int>(bed.mains.size());

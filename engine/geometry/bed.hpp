@@ -73,6 +73,9 @@ struct Topology {
 /// Builds the topology. A main and a cross cross when each lies strictly inside the other's span.
 Topology build_topology(const BedGeometry& bed);
 
+/// build_topology(bed).node_count(), by the same test, without building (or allocating) anything.
+int crossing_count(const BedGeometry& bed);
+
 /// Checks the geometry: sorted, finite, spans of positive length.
 /// @return an empty string when valid, else a one-line reason.
 std::string check_geometry(const BedGeometry& bed);

@@ -173,7 +173,7 @@ PatternStats pattern_stats(const BedGeometry& bed) {
     PatternStats stats;
     stats.mains = static_cast<int>(bed.mains.size());
     stats.crosses = static_cast<int>(bed.crosses.size());
-    stats.crossings = build_topology(bed).node_count();
+    stats.crossings = crossing_count(bed);
     stats.mean_main_spacing_mm = mean_gap(bed.mains);
     stats.mean_cross_spacing_mm = mean_gap(bed.crosses);
     stats.area_mm2 = bed.area_mm2;

@@ -173,6 +173,7 @@ TEST_CASE("a crossing exists exactly where its point lies inside the outline") {
             }
         }
         CHECK(t.node_count() == expected);
+        CHECK(crossing_count(head_bed(outline, mains, crosses)) == expected);
         // The corner crossing (95.2, 127.3) from the centre: (95.2/115)^p + (127.3/150)^p is 1.41
         // for p = 2, 1.36 for p = 2.2 (corners cut off) and 0.99 for p = 4 (the whole grid fits).
         if (p < 3.0)

@@ -74,9 +74,11 @@ void check_points(const Config& config, std::vector<Diagnostic>& out) {
     std::vector<std::pair<std::string, std::string>> point_only;  // the first one found
     std::size_t built = 0;
     const std::size_t n = std::min(expansion.size(), points_checked);
+    Expansion::Point point;
     for (std::size_t i = 0; i < n; ++i) {
         try {
-            (void)to_scene(expansion.scene(i));
+            expansion.point_into(i, point);
+            (void)to_scene(point.scene);
             ++built;
         } catch (const ConfigError& e) {
             const bool alone = std::all_of(e.diagnostics().begin(), e.diagnostics().end(),

@@ -4,6 +4,8 @@
 #include "../config/hash.hpp"
 #include "../config/sweep_spec.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 namespace stringbed::sweeps {
@@ -29,6 +31,12 @@ Expansion::Expansion(const Config& config)
     for (const auto& axis : m_sweep.grid) m_grid_pointers.push_back(scene_pointer(axis.path));
     m_size = point_count(m_sweep);
     for (const auto& axis : m_sweep.grid) m_grid_size *= axis.values.size();
+    for (const std::string& path : m_paths) {
+        const std::string top = split_path(path.substr(std::string_view("scene.").size())).front();
+        if (std::find(m_touched.begin(), m_touched.end(), top) == m_touched.end()) m_touched.push_back(top);
+    }
+    static std::atomic<std::uint64_t> next_id{1};
+    m_id = next_id++;
 }
 
 std::size_t Expansion::size() const { return m_size; }
@@ -89,13 +97,29 @@ nlohmann::json Expansion::scene(std::size_t index) const {
 std::string Expansion::parameter_hash(std::size_t index) const { return fnv1a_hex(scene(index).dump()); }
 
 Expansion::Point Expansion::point(std::size_t index) const {
-    const Digits d = digits(index);
     Point p;
-    p.values = values(d);
-    p.scene = m_scene;
-    apply(d, p.values, p.scene);
-    p.parameter_hash = fnv1a_hex(p.scene.dump());
+    point_into(index, p);
     return p;
+}
+
+void Expansion::point_into(std::size_t index, Point& reuse) const {
+    const Digits d = digits(index);
+    if (reuse.made_by != m_id || !reuse.scene.is_object()) {
+        reuse.scene = m_scene;
+        reuse.made_by = m_id;
+    } else {
+        // Every value the last point set lies under one of these members: put them back.
+        for (const std::string& key : m_touched) {
+            const auto base = m_scene.find(key);
+            if (base != m_scene.end())
+                reuse.scene[key] = *base;
+            else
+                reuse.scene.erase(key);
+        }
+    }
+    reuse.values = values(d);
+    apply(d, reuse.values, reuse.scene);
+    reuse.parameter_hash = fnv1a_hex(reuse.scene.dump());
 }
 
 }  // namespace stringbed::sweeps

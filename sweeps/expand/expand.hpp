@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -51,9 +52,16 @@ public:
         std::vector<nlohmann::json> values;
         nlohmann::json scene;
         std::string parameter_hash;
+        std::uint64_t made_by = 0;  ///< the id of the Expansion whose scene `scene` holds; 0: none
     };
     /// Throws std::out_of_range when index >= size().
     [[nodiscard]] Point point(std::size_t index) const;
+
+    /// point(index) into `reuse`, with the same result. When `reuse` holds a point of this
+    /// Expansion, only the top-level members of the scene that the sweep sets are copied afresh
+    /// from the base (a few JSON nodes instead of the whole scene); a runner's worker keeps one
+    /// Point and so allocates a few nodes a point instead of the scene's hundred.
+    void point_into(std::size_t index, Point& reuse) const;
 
 private:
     struct Digits {
@@ -75,6 +83,8 @@ private:
     std::vector<nlohmann::json::json_pointer> m_zip_pointers;
     std::vector<nlohmann::json::json_pointer> m_grid_pointers;
     std::vector<nlohmann::json> m_list_base;  ///< base value of each list path (null if absent)
+    std::vector<std::string> m_touched;       ///< top-level scene members some swept path is in
+    std::uint64_t m_id = 0;                   ///< unique among the process's Expansions
     std::size_t m_grid_size = 1;
     std::size_t m_size = 1;
 };

@@ -133,23 +133,35 @@ struct PointRows {
     std::string plan;
 };
 
-PointRows format_rows(const PointRecord& record)
+/// Fills `rows` with the record's text, reusing the strings' storage: a slot's buffers are
+/// allocated once and never freed by another thread than the one that made them grow.
+void format_rows(const PointRecord& record, PointRows& rows)
 {
-    PointRows rows;
-    rows.fields = points_fields(record);
-    rows.points = csv_row(rows.fields);
+    const std::vector<std::string> fields = points_fields(record);
+    rows.fields.resize(fields.size());
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+        rows.fields[k].assign(fields[k]);
+    }
+    rows.points.assign(csv_row(fields));
     rows.field_requested = record.field_requested;
     rows.curve_requested = record.curve_requested;
+    rows.field.clear();
+    rows.curve.clear();
     if (record.field_requested) {
-        rows.field = field_rows(record);
+        rows.field.assign(field_rows(record));
     }
     if (record.curve_requested) {
-        rows.curve = curve_rows(record);
+        rows.curve.assign(curve_rows(record));
     }
     rows.ok = record.ok();
-    rows.plan = record.result.plan;
-    return rows;
+    rows.plan.assign(record.result.plan);
 }
+
+/// A point on its way through the pipeline: its index and the slot its rows are made in.
+struct InFlight {
+    std::size_t point = 0;
+    std::size_t slot = 0;
+};
 
 class Progress {
 public:
@@ -201,9 +213,10 @@ PointRecord evaluate_point(const Expansion& expansion, std::size_t index, const 
     record.index = index;
     const auto start = Clock::now();
     try {
-        Expansion::Point point = expansion.point(index);
-        record.parameter_hash = std::move(point.parameter_hash);
-        record.values = std::move(point.values);
+        thread_local Expansion::Point point;  // reused: see Expansion::point_into
+        expansion.point_into(index, point);
+        record.parameter_hash = point.parameter_hash;
+        record.values = point.values;
         Scene scene;
         try {
             scene = to_scene(point.scene);
@@ -369,29 +382,40 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     // (their rows are freed by TBB as usual); the error is rethrown once the pipeline is done.
     std::exception_ptr write_error;
     std::atomic<bool> write_failed{false};
+    // Each point in flight has a slot of reusable row buffers. At most `tokens` points are in
+    // flight and they leave the last stage in order, so when point k + tokens is dispatched
+    // point k has left it and slot (k mod tokens) is free again.
+    const std::size_t tokens = static_cast<std::size_t>(threads) * 4;
+    std::vector<PointRows> slots(tokens);
+    std::size_t dispatched = 0;
     arena.execute([&] {
         const auto filters =
-            tbb::make_filter<void, std::size_t>(
+            tbb::make_filter<void, InFlight>(
                 tbb::filter_mode::serial_in_order,
-                [&](tbb::flow_control& control) -> std::size_t {
+                [&](tbb::flow_control& control) -> InFlight {
                     if (next_row >= count || write_failed.load() ||
                         (options.stop != nullptr && options.stop->load())) {
                         control.stop();
-                        return 0;
+                        return {};
                     }
-                    return shard.point(next_row++);
+                    return {shard.point(next_row++), dispatched++ % tokens};
                 }) &
-                tbb::make_filter<std::size_t, PointRows>(
+                tbb::make_filter<InFlight, InFlight>(
                     tbb::filter_mode::parallel,
-                    [&](std::size_t index) {
+                    [&](InFlight item) {
                         happens_after(&pipeline_start);
-                        PointRows rows = format_rows(evaluate_point(expansion, index, options.simulate));
+                        happens_after(&slots[item.slot]);  // its last point was written
+                        format_rows(evaluate_point(expansion, item.point, options.simulate), slots[item.slot]);
+                        happens_before(&slots[item.slot]);
                         happens_before(&pipeline_end);
-                        return rows;
+                        return item;
                     }) &
-                tbb::make_filter<PointRows, void>(
-                    tbb::filter_mode::serial_in_order, [&](const PointRows& rows) {
-                        if (write_error) return;
+                tbb::make_filter<InFlight, void>(
+                    tbb::filter_mode::serial_in_order, [&](InFlight item) {
+                        happens_after(&slots[item.slot]);
+                        const PointRows& rows = slots[item.slot];
+                        const auto done = [&] { happens_before(&slots[item.slot]); };
+                        if (write_error) return done();
                         try {
                             // Field and curve rows first: a point's row in points.csv promises them.
                             if (rows.field_requested) {
@@ -404,17 +428,18 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
                         } catch (...) {
                             write_error = std::current_exception();
                             write_failed.store(true);
-                            return;
+                            return done();
                         }
                         add_to_tables(rows.fields);
                         summary.failures += rows.ok ? 0 : 1;
                         ++summary.plans[rows.plan];
                         ++written;
                         progress.update(written);
+                        done();
                     });
         // After the filters (and the captures they hold) are built, before any worker runs them.
         happens_before(&pipeline_start);
-        tbb::parallel_pipeline(static_cast<std::size_t>(threads) * 4, filters);
+        tbb::parallel_pipeline(tokens, filters);
     });
     if (write_error) std::rethrow_exception(write_error);
     progress.finish();

@@ -115,3 +115,31 @@ TEST_CASE("an axis may sweep a whole object: the load position") {
     CHECK(e.scene(1)["load"]["force_N"] == 100.0);  // the rest of the load stays
     CHECK(e.parameter_hash(0) != e.parameter_hash(1));
 }
+
+TEST_CASE("point_into a reused Point gives what point gives, in any order and across expansions") {
+    // List entries that set different members (one a whole object, another a string in its
+    // place, one nothing), a zip and a grid: the reused scene must lose every value of the last
+    // point that the next one does not set.
+    const Expansion e(config_with(R"("sweep": {
+      "grid": [{"path": "scene.mains.tension_N", "values": [180, 220]}],
+      "zip":  [{"path": "scene.bed.mains", "values": [14, 16]},
+               {"path": "scene.crosses.diameter_mm", "values": [1.2, 1.3]}],
+      "list": [{"scene.load.at": "centre", "scene.friction.mu": 0.1},
+               {},
+               {"scene.load.at": {"main": 4, "cross": 5}, "scene.load.angle_deg": 30}]})"));
+    REQUIRE(e.size() == 12);
+    const Expansion other(config_with(R"("sweep": {"grid": [{"path": "scene.friction.mu", "values": [0.3, 0.4]}]})"));
+    Expansion::Point reused;
+    for (const std::size_t i : {5u, 0u, 11u, 3u, 3u, 8u, 1u, 10u, 2u, 9u, 4u, 7u, 6u}) {
+        CAPTURE(i);
+        e.point_into(i, reused);
+        CHECK(reused.scene == e.scene(i));
+        CHECK(reused.scene.dump() == e.scene(i).dump());
+        CHECK(reused.values == e.values(i));
+        CHECK(reused.parameter_hash == e.parameter_hash(i));
+        if (i == 8) {  // a point of another sweep in between: the Point starts afresh
+            other.point_into(1, reused);
+            CHECK(reused.scene == other.scene(1));
+        }
+    }
+}

@@ -374,6 +374,13 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
                                     std::max<std::size_t>(threads, tbb::global_control::active_value(
                                                                        tbb::global_control::max_allowed_parallelism)));
     tbb::task_arena arena(static_cast<int>(threads));
+    // Each point in flight has a slot of reusable row buffers. At most `tokens` points are in
+    // flight and they leave the last stage in order, so when point k + tokens is dispatched
+    // point k has left it and slot (k mod tokens) is free again. Declared before
+    // `joined`, so that they are destroyed after it has joined the workers' writes.
+    const std::size_t tokens = static_cast<std::size_t>(threads) * 4;
+    std::vector<PointRows> slots(tokens);
+    std::size_t dispatched = 0;
     struct PipelineJoined {  // also when a filter throws: TBB has waited for every call by then
         char* sync;
         ~PipelineJoined() { happens_after(sync); }
@@ -382,12 +389,6 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     // (their rows are freed by TBB as usual); the error is rethrown once the pipeline is done.
     std::exception_ptr write_error;
     std::atomic<bool> write_failed{false};
-    // Each point in flight has a slot of reusable row buffers. At most `tokens` points are in
-    // flight and they leave the last stage in order, so when point k + tokens is dispatched
-    // point k has left it and slot (k mod tokens) is free again.
-    const std::size_t tokens = static_cast<std::size_t>(threads) * 4;
-    std::vector<PointRows> slots(tokens);
-    std::size_t dispatched = 0;
     arena.execute([&] {
         const auto filters =
             tbb::make_filter<void, InFlight>(

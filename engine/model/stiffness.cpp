@@ -138,6 +138,23 @@ void Assembler::assemble_z_rate(const InPlaneState& state, const InPlaneState& r
     }
 }
 
+InPlaneState Assembler::z_rate_gradient(const InPlaneState& state, const Vector& w, const Vector& g) const {
+    const auto n = static_cast<Eigen::Index>(m_topology.node_count());
+    InPlaneState p{Vector::Zero(n), Vector::Zero(n)};
+    for (size_t s = 0; s < m_topology.segments.size(); ++s) {
+        const Segment& seg = m_topology.segments[s];
+        // The spring of assemble_z_rate, k' = -alpha T (rate(j) - rate(i)) / Lbar^2, adds
+        // k' (w_i - w_j)(g_i - g_j) to w^T K_z' g (a grommet's terms drop out as zeros).
+        const double length = current_length_mm(static_cast<int>(s), state);
+        const double c = -m_alpha * tension_N(seg) * (displacement(w, seg.i) - displacement(w, seg.j)) *
+                         (displacement(g, seg.i) - displacement(g, seg.j)) / (length * length);
+        Vector& gradient = seg.kind == StringKind::cross ? p.ux : p.uy;
+        if (seg.i >= 0) gradient[seg.i] -= c;
+        if (seg.j >= 0) gradient[seg.j] += c;
+    }
+    return p;
+}
+
 void Assembler::assemble_in_plane(const InPlaneState& state, StringKind lateral, SparseMatrix& k,
                                   const std::vector<char>* slipped) const {
     double* values = cleared(k);

@@ -61,6 +61,10 @@ public:
     /// each spring alpha*T/Lbar changes at alpha*T*(rate(i) - rate(j))/Lbar^2.
     void assemble_z_rate(const InPlaneState& state, const InPlaneState& rate, SparseMatrix& k) const;
 
+    /// w^T K_z'(rate) g is linear in the in-plane rate; returns its gradient p at `state`, so that
+    /// w^T K_z'(rate) g = p.ux . rate.ux + p.uy . rate.uy for any rate, in O(segments).
+    [[nodiscard]] InPlaneState z_rate_gradient(const InPlaneState& state, const Vector& w, const Vector& g) const;
+
     /// Eq. (3)/(7) and (2)/(8)/(9) for x: the mains' lateral springs T_y/Lbar plus the friction
     /// of the crosses; for a cross segment (i, j) row i gets K_i du_i - K_j du_j and row j gets
     /// K_j du_j - K_i du_i, K from Eq. (9) at the slide ux of each node. Not symmetric.

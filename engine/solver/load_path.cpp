@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace stringbed {
@@ -106,11 +107,14 @@ double LoadPath::in_plane_condition(Result& result) const {
     return norm1(m_kxy) * m_lu.solve_transpose(Vector::Ones(m_kxy.rows())).cwiseAbs().maxCoeff();
 }
 
+void LoadPath::keep_z_condition(Result& result) {
+    ++result.solves;
+    m_z_condition = norm1(m_kz) * m_cholesky.solve(Vector::Ones(m_kz.rows())).cwiseAbs().maxCoeff();
+}
+
 void LoadPath::estimate_condition(Result& result) {
-    if (m_have_z) {
-        ++result.solves;
-        note_condition(norm1(m_kz) * m_cholesky.solve(Vector::Ones(m_kz.rows())).cwiseAbs().maxCoeff(), result);
-    }
+    if (std::isnan(m_z_condition) && m_have_z) keep_z_condition(result);
+    if (!std::isnan(m_z_condition)) note_condition(m_z_condition, result);
     const double condition = std::isnan(result.condition) ? 0.0 : result.condition;
     if (result.status != Status::ok) return;
     constexpr double trusted_digits_lost = 1e-4;  // kappa * eps beyond this leaves < 4 digits
@@ -230,6 +234,8 @@ double time_to_threshold(double u, double rate, double slip, bool slipped) {
 
 namespace {
 
+using SparseVector = Eigen::SparseVector<double>;
+
 /// Solves with K_x after slip events without refactorizing it. An event changes the friction
 /// tangent K_i of a few crossings, which changes K_x = S + L diag(K) (Eq. (8)) in their columns
 /// only: K = K0 + sum_b dK_b L e_b e_b^T. With K0 factorized, the Woodbury identity gives
@@ -243,13 +249,15 @@ public:
         m_nodes.clear();
         m_delta.clear();
         m_z.clear();
+        m_columns.clear();
     }
     [[nodiscard]] const std::vector<char>& base() const { return m_base; }
     [[nodiscard]] size_t size() const { return m_nodes.size(); }
 
-    /// Records that `node`'s tangent now differs from the base by `delta`; `column` is L e_node.
-    template <typename Solve>
-    void set(int node, double delta, const Vector& column, Solve&& solve) {
+    /// Records that `node`'s tangent now differs from the base by `delta` (zero when it is back in
+    /// its base state); `column()` gives L e_node, solved with `solve` the first time only.
+    template <typename Column, typename Solve>
+    void set(int node, double delta, Column&& column, Solve&& solve) {
         for (size_t b = 0; b < m_nodes.size(); ++b)
             if (m_nodes[b] == node) {
                 m_delta[b] = delta;
@@ -257,7 +265,8 @@ public:
             }
         m_nodes.push_back(node);
         m_delta.push_back(delta);
-        m_z.push_back(solve(column));
+        m_columns.push_back(column());
+        m_z.push_back(solve(Vector(m_columns.back())));
     }
 
     [[nodiscard]] Vector rate() const {
@@ -277,22 +286,31 @@ public:
         return v;
     }
 
+    /// K v, from K0 and the updates: K0 v + sum_b dK_b v(node_b) L e_b.
+    [[nodiscard]] Vector multiply(const SparseMatrix& k0, const Vector& v) const {
+        Vector kv = k0 * v;
+        for (size_t b = 0; b < m_nodes.size(); ++b)
+            kv += (m_delta[b] * v[m_nodes[b]]) * m_columns[b];
+        return kv;
+    }
+
 private:
     Vector m_y0;
     std::vector<char> m_base;
     std::vector<int> m_nodes;
     std::vector<double> m_delta;
     std::vector<Vector> m_z;
+    std::vector<SparseVector> m_columns;
 };
 
 /// Column `node` of the friction Laplacian of the strings that carry friction in x (the crosses).
-Vector friction_column(const Topology& t, int node) {
-    Vector c = Vector::Zero(t.node_count());
+SparseVector friction_column(const Topology& t, int node) {
+    SparseVector c(t.node_count());
     for (int s : {t.cross_left[static_cast<size_t>(node)], t.cross_right[static_cast<size_t>(node)]}) {
         const Segment& seg = t.segments[static_cast<size_t>(s)];
-        c[node] += 1.0;
+        c.coeffRef(node) += 1.0;
         const int other = seg.i == node ? seg.j : seg.i;
-        if (other >= 0) c[other] -= 1.0;
+        if (other >= 0) c.coeffRef(other) -= 1.0;
     }
     return c;
 }
@@ -310,12 +328,21 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
     // With y at rest K_x changes only at events, through a few columns: update rather than
     // refactorize, and start afresh after this many updated crossings.
     const bool updatable = m_plan.in_plane_x && !m_plan.in_plane_y;
-    constexpr size_t max_updates = 24;
+    constexpr size_t max_updates = 48;
     SlipUpdates updates;
     bool have_base = false;
+    std::vector<int> flipped_x;  // the crossings whose x state flipped at the last event
     auto tangent = [&](int v, bool slipped) {
         return m_assembler.max_friction()[v] / (slipped ? law.post_slip_mm : law.slip_mm);
     };
+    auto refactorize_x = [&]() {
+        if (!factorize_in_plane(state, true, result, &slipped_x)) return false;
+        updates.reset(solve_in_plane(m_load.fx, result), slipped_x);
+        have_base = updatable;
+        return true;
+    };
+    const double fx_norm = m_load.fx.norm();
+    std::vector<double> to_x(static_cast<size_t>(n)), to_y(static_cast<size_t>(n));
     // Every event flips at least one crossing; a path that flips more often than this chatters.
     const int max_events = 4 * static_cast<int>(n) + 16;
     for (int events = 0;; ++events) {
@@ -327,30 +354,29 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
         Piece piece{lambda, state.ux, state.uy, Vector::Zero(n), Vector::Zero(n)};
         if (m_plan.in_plane_x) {
             if (updatable && have_base && updates.size() <= max_updates) {
-                for (Eigen::Index v = 0; v < n; ++v) {
+                for (const int v : flipped_x) {
                     const auto k = static_cast<size_t>(v);
-                    if (slipped_x[k] == updates.base()[k]) continue;
-                    updates.set(static_cast<int>(v), tangent(static_cast<int>(v), slipped_x[k]) -
-                                                         tangent(static_cast<int>(v), updates.base()[k]),
-                                friction_column(topology, static_cast<int>(v)),
+                    updates.set(v, tangent(v, slipped_x[k]) - tangent(v, updates.base()[k]),
+                                [&] { return friction_column(topology, v); },
                                 [&](const Vector& c) { return solve_in_plane(c, result, false); });
                 }
             }
-            if (!updatable || !have_base || updates.size() > max_updates) {
-                if (!factorize_in_plane(state, true, result, &slipped_x)) return false;
-                updates.reset(solve_in_plane(m_load.fx, result), slipped_x);
-                have_base = updatable;
-            }
+            if (!updatable || !have_base || updates.size() > max_updates)
+                if (!refactorize_x()) return false;
             piece.rate_x = updates.rate();
-            m_assembler.assemble_x(state, m_kx_current, &slipped_x);
-            if (updates.size() > 0 &&
-                !((m_kx_current * piece.rate_x - m_load.fx).norm() <= 1e-10 * m_load.fx.norm())) {
+            // The residual with the current K_x: from the base and the updates (the base when
+            // there are none, as after a fresh factorization, which is then the current K_x).
+            double residual = (updates.multiply(m_kxy, piece.rate_x) - m_load.fx).norm();
+            if (updates.size() > 0 && !(residual <= 1e-10 * fx_norm)) {
                 // The update lost accuracy (a badly conditioned base): factorize afresh.
-                if (!factorize_in_plane(state, true, result, &slipped_x)) return false;
-                updates.reset(solve_in_plane(m_load.fx, result), slipped_x);
+                if (!refactorize_x()) return false;
                 piece.rate_x = updates.rate();
+                residual = (m_kxy * piece.rate_x - m_load.fx).norm();
             }
-            note_residual(m_kx_current, piece.rate_x, m_load.fx, result);
+            if (fx_norm > 0.0) {
+                const double r = residual / fx_norm;
+                result.residual = std::isnan(result.residual) ? r : std::max(result.residual, r);
+            }
         }
         if (m_plan.in_plane_y) {
             if (!factorize_in_plane(state, false, result, &slipped_y)) return false;
@@ -358,7 +384,6 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
         }
         const double remaining = 1.0 - lambda;
         double step = remaining;
-        std::vector<double> to_x(static_cast<size_t>(n)), to_y(static_cast<size_t>(n));
         for (Eigen::Index v = 0; v < n; ++v) {
             const auto k = static_cast<size_t>(v);
             // A crossing without friction (mu = 0 or D = 0) has no event: its tangent is zero
@@ -370,9 +395,9 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
                                    : std::numeric_limits<double>::infinity();
             step = std::min({step, std::max(to_x[k], 0.0), std::max(to_y[k], 0.0)});
         }
-        pieces.push_back(piece);
         state.ux += step * piece.rate_x;
         state.uy += step * piece.rate_y;
+        pieces.push_back(std::move(piece));
         if (!check_lengths(state, result)) return false;
         ++result.increments;
         if (step >= remaining) return true;
@@ -380,16 +405,18 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
         // Flip every crossing whose threshold falls at this event (mirror-image crossings reach it
         // together) and put its slide exactly on the threshold.
         const double same = step + 1e-12;
-        auto flip = [&](std::vector<double>& to, std::vector<char>& slipped, Vector& u) {
+        auto flip = [&](std::vector<double>& to, std::vector<char>& slipped, Vector& u, std::vector<int>* flipped) {
+            if (flipped) flipped->clear();
             for (Eigen::Index v = 0; v < n; ++v) {
                 const auto k = static_cast<size_t>(v);
                 if (to[k] > same) continue;
                 slipped[k] = !slipped[k];
                 u[v] = std::copysign(slip, u[v]);
+                if (flipped) flipped->push_back(static_cast<int>(v));
             }
         };
-        flip(to_x, slipped_x, state.ux);
-        flip(to_y, slipped_y, state.uy);
+        flip(to_x, slipped_x, state.ux, &flipped_x);
+        flip(to_y, slipped_y, state.uy, nullptr);
     }
 }
 
@@ -410,103 +437,178 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
     }
     state.in_plane = in_plane_at(pieces, 1.0);
 
-    // u_z(1) is the integral over lambda of g = K_z(u(lambda))^-1 F_z. Within a piece of the
-    // in-plane path g is smooth, so each piece is integrated on its own with the cubic Hermite
-    // rule, using g' = -K_z^-1 K_z' g (one more solve with the same factorization):
+    // u_z(1) is the integral over lambda of g = K_z(u(lambda))^-1 F_z, by the cubic Hermite rule
+    // with g' = -K_z^-1 K_z' g (one more solve with the same factorization):
     //   integral over [a, b] ~ h/2 (g_a + g_b) + h^2/12 (g'_a - g'_b).
-    // A piece is accepted when the Hermite term itself, |h^2/12 (g'_a - g'_b)|, is within its
-    // share of the tolerance (the Hermite rule's own error is far smaller); otherwise it is
-    // halved and the two halves' sum is checked against the whole (step doubling, Richardson).
+    // g is continuous along the whole path but g' jumps at the slip events (the in-plane rate in
+    // K_z' changes there), so the integration runs across pieces: it starts from one interval
+    // [0, 1], a's g' is taken along the piece that starts at a and b's along the piece that ends
+    // at b (at an event, one factorization gives both). An interval within one piece is accepted
+    // when the Hermite term, |h^2/12 (g'_a - g'_b)|, is within its share of the tolerance (the
+    // rule's own error is far smaller). Across events that term can cancel (jumps of g' of both
+    // signs), so an interval with events inside is accepted when kink_bound, which adds the
+    // jumps' contributions in absolute value, is within its share (docs/model.md). Otherwise an
+    // interval with events inside is split at the event nearest its midpoint; when that was its
+    // only event the halves are smooth and are accepted if they move the whole by no more than
+    // its share, |halves - whole| being their error (an upper estimate: the halves' own error is
+    // of higher order). An interval within one piece is halved and checked by step doubling with
+    // Richardson extrapolation, (halves - whole) / 15. Refined far enough, every interval lies
+    // within one piece, as when each piece was integrated alone.
     struct Sample {
         double lambda;
-        Vector g, dg;  // dg along the piece being integrated
+        Vector g;
+        Vector dg_left, dg_right;  // g' along the piece that ends here and the one that starts here
+        // When set: p with [g' along a piece]_load ~ -p . rate of that piece (see `variation`).
+        std::optional<InPlaneState> jump_weights;
     };
+    const size_t last = pieces.size() - 1;  // event j, 1 <= j <= last, starts piece j
     SparseMatrix rate_matrix;
-    auto sample = [&](size_t piece, double lambda, Sample& out) {
+    auto rate_along = [&](size_t piece, const InPlaneState& at, const Vector& g) -> Vector {
         const Piece& p = pieces[piece];
+        m_assembler.assemble_z_rate(at, {p.rate_x, p.rate_y}, rate_matrix);
+        ++result.solves;
+        return -m_cholesky.solve(rate_matrix * g);
+    };
+    // g at `lambda` on piece `left`, and g' along it and along piece `right` (the next one when
+    // lambda is an event, else the same).
+    auto sample = [&](size_t left, size_t right, double lambda, Sample& out) {
+        const Piece& p = pieces[left];
         const double t = lambda - p.lambda0;
         const InPlaneState at{p.ux0 + t * p.rate_x, p.uy0 + t * p.rate_y};
         out.lambda = lambda;
         if (!factorize_z(at, result)) return false;
         out.g = solve_z(m_load.fz, result);
-        m_assembler.assemble_z_rate(at, {p.rate_x, p.rate_y}, rate_matrix);
-        out.dg = -m_cholesky.solve(rate_matrix * out.g);
-        ++result.solves;
+        out.dg_left = rate_along(left, at, out.g);
+        out.dg_right = right == left ? out.dg_left : rate_along(right, at, out.g);
         return true;
     };
-    // The end of one piece is the start of the next: the same state, so one factorization gives
-    // g there and g' along both pieces.
-    auto rate_along = [&](size_t piece, const Sample& at, Sample& out) {
+    // p = grad over the rate of w^T K_z'(rate) g with w = K_z^-1 e_load, at the sample just
+    // factorized: [g' along piece k]_load = -w^T K_z'(rate_k) g = -p . rate_k (K_z symmetric), so
+    // one solve gives the load node's g' along every piece, to first order in how far the path
+    // moves from here, with no factorization per event.
+    Vector unit_load = Vector::Zero(m_load.fz.size());
+    unit_load[m_load_node] = 1.0;
+    auto keep_jump_weights = [&](size_t piece, Sample& at) {
         const Piece& p = pieces[piece];
         const double t = at.lambda - p.lambda0;
-        m_assembler.assemble_z_rate({p.ux0 + t * p.rate_x, p.uy0 + t * p.rate_y}, {p.rate_x, p.rate_y},
-                                    rate_matrix);
-        out.lambda = at.lambda;
-        out.g = at.g;
-        out.dg = -m_cholesky.solve(rate_matrix * out.g);
         ++result.solves;
+        at.jump_weights = m_assembler.z_rate_gradient({p.ux0 + t * p.rate_x, p.uy0 + t * p.rate_y},
+                                                      m_cholesky.solve(unit_load), at.g);
+    };
+    auto along = [&](const InPlaneState& weights, size_t piece) {
+        const Piece& p = pieces[piece];
+        double d = -weights.ux.dot(p.rate_x);
+        if (p.rate_y.size() > 0) d -= weights.uy.dot(p.rate_y);
+        return d;
+    };
+    // A bound on the Hermite rule's error over an interval with events inside, pieces
+    // first..last_piece. The error is the integral of the rule's Peano kernel against dg':
+    // h^2 phi(s) with phi(s) = s^2/2 - s/2 + 1/12, s = (b - lambda)/h, |phi| <= 1/12. A jump J of
+    // g' at an event contributes -J h^2 phi(s), the smooth change of g' within the pieces at most
+    // h^2/12 times its size. The jumps come from the estimates above, the smooth change is what
+    // the exact one-sided g' at the ends leave over, |g'_a+ - d_first| + |d_last - g'_b-|. In
+    // |h^2/12 (g'_a - g'_b)| jumps of both signs cancel; here they add. Stops once past `limit`.
+    auto kink_bound = [&](const Sample& a, const Sample& b, size_t first, size_t last_piece, double limit) {
+        const InPlaneState& weights = a.jump_weights ? *a.jump_weights : *b.jump_weights;
+        const double h = b.lambda - a.lambda;
+        double previous = along(weights, first);
+        double total = std::abs(a.dg_right[m_load_node] - previous) / 12.0;
+        for (size_t k = first + 1; k <= last_piece && total <= limit; ++k) {
+            const double d = along(weights, k);
+            const double s = (b.lambda - pieces[k].lambda0) / h;
+            total += std::abs(d - previous) * std::abs(s * s / 2.0 - s / 2.0 + 1.0 / 12.0);
+            previous = d;
+        }
+        return h * h * (total + std::abs(b.dg_left[m_load_node] - previous) / 12.0);
     };
     auto hermite = [](const Sample& a, const Sample& b) -> Vector {
         const double h = b.lambda - a.lambda;
-        return 0.5 * h * (a.g + b.g) + h * h / 12.0 * (a.dg - b.dg);
+        return 0.5 * h * (a.g + b.g) + h * h / 12.0 * (a.dg_right - b.dg_left);
     };
 
     const double tol = m_scene.solver.tolerance;
     const int max_factorizations = 4000;
-    double error = 0.0, scale = 0.0;
+    double error = 0.0;
     Vector uz = Vector::Zero(state.uz.size());
     record(0.0, state, result);
     struct Interval {
         Sample a, b;
-        int depth;
+        size_t first_event, end_event;  // the events inside: first_event <= j < end_event
+        int depth;                      // halvings within one piece
     };
     std::vector<Interval> stack;
-    Sample next_start;
-    if (!sample(0, 0.0, next_start)) return state;
-    for (size_t k = 0; k < pieces.size(); ++k) {
-        const double b = k + 1 < pieces.size() ? pieces[k + 1].lambda0 : 1.0;
-        Interval first;
-        first.depth = 0;
-        first.a = std::move(next_start);
-        if (!sample(k, b, first.b)) return state;
-        if (k + 1 < pieces.size()) rate_along(k + 1, first.b, next_start);
-        if (scale == 0.0) scale = std::abs(first.a.g[m_load_node]);
-        stack.push_back(std::move(first));
-        while (!stack.empty()) {
-            Interval iv = std::move(stack.back());
-            stack.pop_back();
-            const double h = iv.b.lambda - iv.a.lambda;
-            const Vector whole = hermite(iv.a, iv.b);
-            const double hermite_term = std::abs(h * h / 12.0 * (iv.a.dg - iv.b.dg)[m_load_node]);
-            if (hermite_term <= tol * scale * h || h <= 0.0) {
-                uz += whole;
-                error += hermite_term;
-                state.uz = uz;
-                ++result.increments;
-                record(iv.b.lambda, state, result);
-                continue;
-            }
-            if (result.factorizations > max_factorizations) {
-                result.status = Status::not_converged;
-                result.message = "the adaptive method did not reach its tolerance within its work limit";
-                return state;
-            }
-            Sample mid;
-            if (!sample(k, iv.a.lambda + 0.5 * h, mid)) return state;
-            const Vector halves = hermite(iv.a, mid) + hermite(mid, iv.b);
-            const Vector correction = (halves - whole) / 15.0;
-            const double err = std::abs(correction[m_load_node]);
-            if (err <= tol * scale * h || iv.depth >= 30) {
-                uz += halves + correction;
-                error += err;
-                state.uz = uz;
-                result.increments += 2;
-                record(mid.lambda, state, result);
-                record(iv.b.lambda, state, result);
-                continue;
-            }
-            stack.push_back({mid, std::move(iv.b), iv.depth + 1});
-            stack.push_back({std::move(iv.a), std::move(mid), iv.depth + 1});
+    Interval whole_path;
+    if (!sample(0, 0, 0.0, whole_path.a) || !sample(last, last, 1.0, whole_path.b)) return state;
+    keep_z_condition(result);  // K_z at full load, whatever order the samples come in
+    if (last > 0) keep_jump_weights(last, whole_path.b);
+    const double scale = std::abs(whole_path.a.g[m_load_node]);
+    whole_path.first_event = 1;
+    whole_path.end_event = last + 1;
+    whole_path.depth = 0;
+    stack.push_back(std::move(whole_path));
+    while (!stack.empty()) {
+        Interval iv = std::move(stack.back());
+        stack.pop_back();
+        const double h = iv.b.lambda - iv.a.lambda;
+        const bool one_piece = iv.first_event == iv.end_event;
+        const Vector whole = hermite(iv.a, iv.b);
+        const double share = tol * scale * h;
+        double term = std::abs(h * h / 12.0 * (iv.a.dg_right - iv.b.dg_left)[m_load_node]);
+        // With events inside, kink_bound bounds the error where the Hermite term need not.
+        if (!one_piece && term <= share)
+            term = kink_bound(iv.a, iv.b, iv.first_event - 1, iv.end_event - 1, share / (h * h));
+        if (term <= share || h <= 0.0) {
+            uz += whole;
+            error += term;
+            state.uz = uz;
+            ++result.increments;
+            record(iv.b.lambda, state, result);
+            continue;
+        }
+        if (result.factorizations > max_factorizations) {
+            result.status = Status::not_converged;
+            result.message = "the adaptive method did not reach its tolerance within its work limit";
+            return state;
+        }
+        Sample mid;
+        size_t split = iv.first_event;  // with events inside: the event split at
+        if (one_piece) {
+            const size_t piece = iv.first_event - 1;
+            if (!sample(piece, piece, iv.a.lambda + 0.5 * h, mid)) return state;
+        } else {
+            const double centre = iv.a.lambda + 0.5 * h;
+            const auto begin = pieces.begin() + static_cast<std::ptrdiff_t>(iv.first_event);
+            const auto end = pieces.begin() + static_cast<std::ptrdiff_t>(iv.end_event);
+            const auto above = std::lower_bound(begin, end, centre,
+                                                [](const Piece& p, double l) { return p.lambda0 < l; });
+            split = static_cast<size_t>(above - pieces.begin());
+            if (above == end || (above != begin && centre - std::prev(above)->lambda0 < above->lambda0 - centre))
+                --split;
+            if (!sample(split - 1, split, pieces[split].lambda0, mid)) return state;
+            // Either half that still holds events is judged by the variation from mid's weights.
+            if (split > iv.first_event || split + 1 < iv.end_event) keep_jump_weights(split, mid);
+        }
+        const Vector halves = hermite(iv.a, mid) + hermite(mid, iv.b);
+        const Vector correction = one_piece ? Vector((halves - whole) / 15.0) : Vector::Zero(whole.size());
+        const double err = std::abs((one_piece ? correction : Vector(halves - whole))[m_load_node]);
+        // Halves that still hold events are not accepted on that comparison, which says little of
+        // their own error; each is tested again on its own.
+        const bool smooth_halves = one_piece || (split == iv.first_event && split + 1 == iv.end_event);
+        if ((err <= tol * scale * h && smooth_halves) || (one_piece && iv.depth >= 30)) {
+            uz += halves + correction;
+            error += err;
+            state.uz = uz;
+            result.increments += 2;
+            record(mid.lambda, state, result);
+            record(iv.b.lambda, state, result);
+            continue;
+        }
+        if (one_piece) {
+            stack.push_back({mid, std::move(iv.b), iv.first_event, iv.end_event, iv.depth + 1});
+            stack.push_back({std::move(iv.a), std::move(mid), iv.first_event, iv.end_event, iv.depth + 1});
+        } else {
+            stack.push_back({mid, std::move(iv.b), split + 1, iv.end_event, 0});
+            stack.push_back({std::move(iv.a), std::move(mid), iv.first_event, split, 0});
         }
     }
     state.uz = uz;

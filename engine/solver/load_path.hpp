@@ -11,6 +11,8 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 
+#include <limits>
+
 namespace stringbed {
 
 /// The full external load at each node, N.
@@ -52,13 +54,15 @@ public:
     LoadPathState run_adaptive(Result& result);
 
     /// Sets result.condition to the largest cond_1 of the systems factorized (every in-plane one,
-    /// the last z one), and flags a point whose
+    /// and of the z ones the last, or with run_adaptive the one at full load), and flags a point whose
     /// condition leaves fewer than 4 trustworthy digits (ill_conditioned) or whose solves left a
     /// relative residual above 1e-8 (not_converged).
     void estimate_condition(Result& result);
 
 private:
     bool factorize_z(const InPlaneState& state, Result& result);
+    /// cond_1 of the z system now factorized, kept for estimate_condition.
+    void keep_z_condition(Result& result);
     bool factorize_in_plane(const InPlaneState& state, bool x, Result& result,
                             const std::vector<char>* slipped = nullptr);
     Vector solve_z(const Vector& rhs, Result& result);
@@ -84,10 +88,10 @@ private:
     LoadVectors m_load;
     int m_load_node;
     SparseMatrix m_kz, m_kxy;  ///< the matrices last factorized
-    SparseMatrix m_kx_current;  ///< K_x after slip updates, for residuals
     Eigen::SimplicialLDLT<SparseMatrix>& m_cholesky;
     MMatrixLu& m_lu;
     bool m_have_z = false, m_have_in_plane = false;
+    double m_z_condition = std::numeric_limits<double>::quiet_NaN();  ///< kept by keep_z_condition
 };
 
 }  // namespace stringbed

@@ -134,9 +134,13 @@ Eigen::VectorXd MMatrixLu::solve(const Eigen::VectorXd& b) const {
     const auto n = static_cast<size_t>(m_n);
     std::vector<double> y(n);
     for (size_t o = 0; o < n; ++o) y[static_cast<size_t>(m_new_of_old[o])] = b[static_cast<Eigen::Index>(o)];
-    for (size_t i = 0; i < n; ++i)  // L y = P b, L unit lower by columns
+    // L y = P b, L unit lower by columns. A column whose y is still zero changes nothing, so a
+    // sparse b (a slip update's column, a point load) touches only what depends on it.
+    for (size_t i = 0; i < n; ++i) {
+        if (y[i] == 0.0) continue;
         for (int p = m_col_outer[i]; p < m_col_outer[i + 1]; ++p)
             y[static_cast<size_t>(m_col_rows[static_cast<size_t>(p)])] -= m_l[static_cast<size_t>(p)] * y[i];
+    }
     for (size_t i = 0; i < n; ++i) y[i] /= m_d[i];
     for (size_t i = n; i-- > 0;) {  // R x = y, R unit upper by rows
         double s = y[i];

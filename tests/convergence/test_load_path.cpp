@@ -1,6 +1,7 @@
 // Convergence along the load path under an oblique load: the paper's scheme (forward Euler) as the
 // increments grow, and the adaptive method as its tolerance shrinks, both against a tightly
 // converged adaptive reference. The observed orders are printed.
+#include "engine/geometry/locate.hpp"
 #include "engine/solver/simulate.hpp"
 
 #include <doctest/doctest.h>
@@ -67,5 +68,42 @@ TEST_CASE("the adaptive method meets its tolerance with far less work") {
         std::printf("%10.0e %14.10f %12.3e %12.3e %15d\n", tol, r.stiffness_N_per_mm, error,
                     r.stiffness_error, r.factorizations);
         CHECK(error < tol);
+    }
+}
+
+namespace {
+Scene oblique_square(int n, double tolerance) {
+    Scene s;
+    s.bed = rectangle_bed(n, n, 12.0, 12.0, 12.0, 12.0);
+    s.mains.tension_N = 250.0;
+    s.crosses.tension_N = 230.0;
+    s.friction.mu = 0.2;
+    const auto centre = named_crossing(s.bed, NamedPosition::centre);
+    REQUIRE(centre);
+    s.load = {100.0, 30.0, *centre, 0.0};
+    s.solver.method = Method::adaptive;
+    s.solver.tolerance = tolerance;
+    return s;
+}
+}  // namespace
+
+TEST_CASE("the adaptive error estimate bounds the true error across slip events of both signs") {
+    // On these beds intervals holding many slip events pass the Hermite term |h^2/12 (g'_a - g'_b)|
+    // while the jumps of g' at their events, of both signs, cancel in it: accepted on that term
+    // alone, 48x48 at 1e-7 estimated 3.8e-9 for a true error of 3.0e-8 and 64x64 7.1e-9 for
+    // 1.6e-8. Bounding by the jumps' absolute values keeps the estimate above the true error.
+    std::printf("adaptive method, oblique n x n beds: estimate against true error\n");
+    std::printf("%6s %10s %12s %12s %15s\n", "n", "tolerance", "error", "estimate", "factorizations");
+    for (const int n : {48, 64}) {
+        const Result ref = simulate(oblique_square(n, 1e-12));
+        REQUIRE(ref.status == Status::ok);
+        for (double tol : {1e-5, 1e-6, 1e-7, 1e-8}) {
+            const Result r = simulate(oblique_square(n, tol));
+            REQUIRE(r.status == Status::ok);
+            const double error = std::abs(r.stiffness_N_per_mm / ref.stiffness_N_per_mm - 1.0);
+            std::printf("%6d %10.0e %12.3e %12.3e %15d\n", n, tol, error, r.stiffness_error, r.factorizations);
+            CHECK(r.stiffness_error >= error);
+            CHECK(error < tol);
+        }
     }
 }

@@ -2,12 +2,14 @@
 // la_unit.hpp) of their own bed, in one run, and prints the ratios against their targets.
 //
 //   stringbed_bench [--table-tsv=FILE] [Google Benchmark flags]
-//   stringbed_bench --profile=S1|S2|S3 [--profile-points=N]
+//   stringbed_bench --profile=S1|S2|S3|normal-N|oblique-N [--profile-points=N] [--profile-tolerance=T]
 //
 // Defaults: 7 repetitions, randomly interleaved (a point and its LA unit are measured at the same
 // moments of a noisy machine), medians of CPU time. tools/bench.sh runs it; docs/performance.md
 // explains the figures. --profile runs N points of one scene after a warm-up and nothing else,
-// for `valgrind --tool=callgrind --toggle-collect='*profile_points*'`.
+// for `valgrind --tool=callgrind --toggle-collect='*profile_points*'`; normal-N and oblique-N are
+// the n x n square beds (oblique at the tolerance the benchmarks choose for them);
+// --profile-tolerance sets an adaptive scene's tolerance instead of choosing it.
 
 #include "la_unit.hpp"
 #include "reference_scenes.hpp"
@@ -23,6 +25,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -108,7 +111,7 @@ void time_point(benchmark::State& state, const Scene& scene) {
 
 std::string square_name(const char* kind, int n) { return format("%s/square-%dx%d", kind, n, n); }
 
-void register_benchmarks(double s2_tolerance) {
+void register_benchmarks(double s2_tolerance, double square_tolerance) {
     auto add = [](const std::string& name, auto function, Scene scene) {
         benchmark::RegisterBenchmark(name.c_str(), [function, scene](benchmark::State& state) {
             function(state, scene);
@@ -121,7 +124,7 @@ void register_benchmarks(double s2_tolerance) {
     for (const int n : square_sizes) {
         add(square_name("la", n), time_la_unit, square_scene(n, false, s2_tolerance));
         add(square_name("normal", n), time_point, square_scene(n, false, s2_tolerance));
-        add(square_name("oblique", n), time_point, square_scene(n, true, s2_tolerance));
+        add(square_name("oblique", n), time_point, square_scene(n, true, square_tolerance));
     }
 }
 
@@ -141,7 +144,8 @@ double fitted_exponent(const std::vector<double>& x, const std::vector<double>& 
 
 std::string pass_if(bool measured, bool pass) { return measured ? verdict(pass) : "n/a"; }
 
-SummaryTable summarise(const CollectingReporter& timings, const ToleranceChoice& s2) {
+SummaryTable summarise(const CollectingReporter& timings, const ToleranceChoice& s2,
+                       const SquareToleranceChoice& squares) {
     SummaryTable table;
     const double la = timings.cpu_us("la/S1");
     const double crossings = timings.counter("la/S1", "crossings");
@@ -170,8 +174,10 @@ SummaryTable summarise(const CollectingReporter& timings, const ToleranceChoice&
     table.add("S3 / S2 time", format("%.2f", s3_la / s2_la));
 
     table.section("square beds n x n, 12 mm spacing, load at the centre");
+    table.add("oblique beds: adaptive tolerance (all within 1e-4)", format("%.0e", squares.tolerance));
     std::vector<double> n_crossings, la_us, normal_us, oblique_us;
-    for (const int n : square_sizes) {
+    for (size_t i = 0; i < std::size(square_sizes); ++i) {
+        const int n = square_sizes[i];
         const double c = timings.counter(square_name("la", n), "crossings");
         const double unit = timings.cpu_us(square_name("la", n));
         const double normal = timings.cpu_us(square_name("normal", n));
@@ -183,8 +189,8 @@ SummaryTable summarise(const CollectingReporter& timings, const ToleranceChoice&
         table.add(format("%dx%d (%.0f crossings): LA unit", n, n, c), format("%.1f us", unit));
         table.add(format("%dx%d normal (S1-like)", n, n), format("%.2f LA (%.1f us)", normal / unit, normal));
         table.add(format("%dx%d oblique (S2-like)", n, n),
-                  format("%.2f LA (%.1f us), %.0f factorizations", oblique / unit, oblique,
-                         timings.counter(square_name("oblique", n), "factorizations")));
+                  format("%.2f LA (%.1f us), %.0f factorizations, error %.1e", oblique / unit, oblique,
+                         timings.counter(square_name("oblique", n), "factorizations"), squares.error[i]));
     }
     const double e_la = fitted_exponent(n_crossings, la_us);
     const double e_normal = fitted_exponent(n_crossings, normal_us);
@@ -204,16 +210,22 @@ SummaryTable summarise(const CollectingReporter& timings, const ToleranceChoice&
     return sum;
 }
 
-int run_profile(const std::string& which, int points) {
+int run_profile(const std::string& which, int points, double tolerance) {
     Scene scene;
     if (which == "S1") {
         scene = scene_s1();
     } else if (which == "S2") {
-        scene = scene_s2(choose_s2_tolerance().tolerance);
+        scene = scene_s2(tolerance > 0.0 ? tolerance : choose_s2_tolerance().tolerance);
     } else if (which == "S3") {
         scene = scene_s3();
+    } else if (which.rfind("normal-", 0) == 0) {
+        scene = square_scene(std::stoi(which.substr(7)), false, reference_tolerance);
+    } else if (which.rfind("oblique-", 0) == 0) {
+        const std::vector<int> sizes(std::begin(square_sizes), std::end(square_sizes));
+        scene = square_scene(std::stoi(which.substr(8)), true,
+                             tolerance > 0.0 ? tolerance : choose_square_tolerance(sizes).tolerance);
     } else {
-        std::cerr << "--profile: expected S1, S2 or S3, got " << which << '\n';
+        std::cerr << "--profile: expected S1, S2, S3, normal-N or oblique-N, got " << which << '\n';
         return 2;
     }
     const Result warm = simulate(scene);
@@ -232,6 +244,7 @@ int run_profile(const std::string& which, int points) {
 int main(int argc, char** argv) {
     std::string table_tsv, profile;
     int profile_points_count = 100;
+    double profile_tolerance = 0.0;
     // Defaults first, so that flags on the command line override them.
     std::vector<char*> args{argv[0]};
     std::string defaults[] = {"--benchmark_repetitions=7", "--benchmark_enable_random_interleaving=true",
@@ -243,25 +256,29 @@ int main(int argc, char** argv) {
             table_tsv = arg.substr(std::strlen("--table-tsv="));
         else if (arg.rfind("--profile=", 0) == 0)
             profile = arg.substr(std::strlen("--profile="));
+        else if (arg.rfind("--profile-tolerance=", 0) == 0)
+            profile_tolerance = std::stod(arg.substr(std::strlen("--profile-tolerance=")));
         else if (arg.rfind("--profile-points=", 0) == 0)
             profile_points_count = std::stoi(arg.substr(std::strlen("--profile-points=")));
         else
             args.push_back(argv[i]);
     }
     try {
-        if (!profile.empty()) return run_profile(profile, profile_points_count);
+        if (!profile.empty()) return run_profile(profile, profile_points_count, profile_tolerance);
 
         int count = static_cast<int>(args.size());
         benchmark::Initialize(&count, args.data());
         if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 2;
 
         const ToleranceChoice s2 = choose_s2_tolerance();
-        register_benchmarks(s2.tolerance);
+        const SquareToleranceChoice squares =
+            choose_square_tolerance(std::vector<int>(std::begin(square_sizes), std::end(square_sizes)));
+        register_benchmarks(s2.tolerance, squares.tolerance);
         CollectingReporter reporter;
         benchmark::RunSpecifiedBenchmarks(&reporter);
         benchmark::Shutdown();
 
-        const SummaryTable table = summarise(reporter, s2);
+        const SummaryTable table = summarise(reporter, s2, squares);
         std::cout << '\n';
         table.print(std::cout);
         if (!table_tsv.empty()) {

@@ -102,4 +102,29 @@ ToleranceChoice choose_s2_tolerance() {
     return choice;
 }
 
+SquareToleranceChoice choose_square_tolerance(const std::vector<int>& sizes) {
+    std::vector<double> k_ref;
+    for (const int n : sizes)
+        k_ref.push_back(run_ok(square_scene(n, true, reference_tolerance), "oblique square reference").stiffness_N_per_mm);
+    std::vector<double> candidates;  // loosest first
+    for (int decade = 1; decade <= 8; ++decade)
+        for (const double mantissa : {1.0, 0.3}) candidates.push_back(mantissa * std::pow(10.0, -decade));
+    SquareToleranceChoice choice;
+    for (auto it = candidates.rbegin(); it != candidates.rend(); ++it) {
+        std::vector<double> errors;
+        bool met = true;
+        for (size_t i = 0; i < sizes.size() && met; ++i) {
+            const Result r = simulate(square_scene(sizes[i], true, *it));
+            errors.push_back(std::abs(r.stiffness_N_per_mm - k_ref[i]) / k_ref[i]);
+            met = r.status == Status::ok && errors.back() < s2_error_target;
+        }
+        if (!met) break;
+        choice.tolerance = *it;
+        choice.error = errors;
+    }
+    if (choice.error.empty())
+        throw std::runtime_error("an oblique square bed at tolerance 3e-9 is not within 1e-4 of its reference");
+    return choice;
+}
+
 }  // namespace stringbed::bench

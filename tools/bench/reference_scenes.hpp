@@ -6,7 +6,8 @@
 ///   S2  S1 with the load at 30 degrees and mu = 0.2, method adaptive, at the loosest tolerance
 ///       whose stiffness is within 1e-4 of a reference converged at tolerance 1e-10;
 ///   S3  S2 with method paper at 100 increments;
-/// and square rectangle beds of n x n crossings loaded like S1 (normal) or S2 (oblique).
+/// and square rectangle beds of n x n crossings loaded like S1 (normal) or S2 (oblique, at the
+/// loosest tolerance at which every bed is within 1e-4 of its own reference).
 
 #include "engine/scene.hpp"
 
@@ -47,5 +48,16 @@ struct ToleranceChoice {
 /// (so that a lucky cancellation at a loose tolerance does not pick it). Throws
 /// std::runtime_error when a reference point fails or the tightest candidate misses the target.
 ToleranceChoice choose_s2_tolerance();
+
+/// How the oblique square beds' common tolerance was chosen.
+struct SquareToleranceChoice {
+    double tolerance = 0.0;     ///< the loosest candidate at which every bed met the target
+    std::vector<double> error;  ///< |k - k_ref| / k_ref of each bed at that tolerance, by size
+};
+
+/// As choose_s2_tolerance, for the oblique n x n beds of the given sizes together: the loosest
+/// candidate at which each bed, and each at every tighter candidate, is within s2_error_target of
+/// its own reference at tolerance 1e-10.
+SquareToleranceChoice choose_square_tolerance(const std::vector<int>& sizes);
 
 }  // namespace stringbed::bench

@@ -8,8 +8,10 @@
 #include "sweep_spec.hpp"
 
 #include <algorithm>
+#include <exception>
 #include <map>
 #include <set>
+#include <thread>
 
 namespace stringbed::sweeps {
 
@@ -62,7 +64,9 @@ std::string apply_set(json& document, const std::string& set, const Schema& sche
 }
 
 /// Builds the scenes of the first points; reports each distinct problem once, with the first
-/// point that shows it.
+/// point that shows it. The scenes are built on all cores (a sweep's loading is otherwise work
+/// for one thread while the others wait) and their problems gathered in point order, so the
+/// report does not depend on how the points were shared.
 void check_points(const Config& config, std::vector<Diagnostic>& out) {
     const Expansion expansion(config);
     struct Seen {
@@ -72,27 +76,62 @@ void check_points(const Config& config, std::vector<Diagnostic>& out) {
     std::map<std::pair<std::string, std::string>, Seen> seen;
     std::vector<std::pair<std::string, std::string>> order;
     std::vector<std::pair<std::string, std::string>> point_only;  // the first one found
-    std::size_t built = 0;
     const std::size_t n = std::min(expansion.size(), points_checked);
-    Expansion::Point point;
-    for (std::size_t i = 0; i < n; ++i) {
-        try {
-            expansion.point_into(i, point);
-            (void)to_scene(point.scene);
-            ++built;
-        } catch (const ConfigError& e) {
-            const bool alone = std::all_of(e.diagnostics().begin(), e.diagnostics().end(),
-                                           [](const Diagnostic& d) { return d.point_only; });
-            for (const auto& d : e.diagnostics()) {
-                const auto key = std::make_pair(d.pointer, d.message);
-                if (alone) {
-                    if (point_only.empty()) point_only.push_back(key);
-                    continue;
-                }
-                auto [it, inserted] = seen.emplace(key, Seen{i, 0});
-                if (inserted) order.push_back(key);
-                else ++it->second.more;
+    struct Outcome {
+        bool failed = false;
+        std::vector<Diagnostic> diagnostics;
+    };
+    std::vector<Outcome> outcomes(n);
+    auto check_range = [&](std::size_t begin, std::size_t end) {
+        Expansion::Point point;
+        for (std::size_t i = begin; i < end; ++i) {
+            try {
+                expansion.point_into(i, point);
+                (void)to_scene(point.scene);
+            } catch (const ConfigError& e) {
+                outcomes[i] = {true, e.diagnostics()};
             }
+        }
+    };
+    // Plain threads, joined before the outcomes are read: a few hundred points each at least.
+    const std::size_t threads =
+        std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::max<std::size_t>(1, n / 512));
+    std::vector<std::thread> helpers;
+    std::vector<std::exception_ptr> errors(threads);
+    for (std::size_t t = 1; t < threads; ++t)
+        helpers.emplace_back([&, t] {
+            try {
+                check_range(n * t / threads, n * (t + 1) / threads);
+            } catch (...) {
+                errors[t] = std::current_exception();
+            }
+        });
+    try {
+        check_range(0, n / threads);
+    } catch (...) {
+        errors[0] = std::current_exception();
+    }
+    for (auto& helper : helpers) helper.join();
+    for (const auto& error : errors)
+        if (error) std::rethrow_exception(error);
+    std::size_t built = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!outcomes[i].failed) {
+            ++built;
+            continue;
+        }
+        const std::vector<Diagnostic>& problems = outcomes[i].diagnostics;
+        const bool alone = std::all_of(problems.begin(), problems.end(),
+                                       [](const Diagnostic& d) { return d.point_only; });
+        for (const auto& d : problems) {
+            const auto key = std::make_pair(d.pointer, d.message);
+            if (alone) {
+                if (point_only.empty()) point_only.push_back(key);
+                continue;
+            }
+            auto [it, inserted] = seen.emplace(key, Seen{i, 0});
+            if (inserted) order.push_back(key);
+            else ++it->second.more;
         }
     }
     // Points that fail alone are left to the run, unless no point would run at all.

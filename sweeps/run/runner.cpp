@@ -120,6 +120,45 @@ struct LazyFile {
     }
 };
 
+/// Rows waiting to be appended to their files: written together once `limit` bytes have gathered
+/// or `interval` has passed, and when the run stops, field and curve rows first, so that a row
+/// of points.csv never reaches its file before the rows it promises. One write a few dozen rows
+/// instead of one a row; a killed run loses the rows still waiting, which --resume computes again.
+struct PendingRows {
+    static constexpr std::size_t limit = 32 * 1024;
+    static constexpr auto interval = std::chrono::milliseconds(200);
+    std::string points;
+    std::string field;
+    std::string curve;
+    bool field_requested = false;
+    bool curve_requested = false;
+    Clock::time_point last = Clock::now();
+
+    [[nodiscard]] bool due() const
+    {
+        return points.size() + field.size() + curve.size() >= limit || Clock::now() - last >= interval;
+    }
+
+    void flush(PartialFile& points_file, LazyFile& field_file, LazyFile& curve_file)
+    {
+        if (field_requested) {
+            field_file.append(field);
+        }
+        if (curve_requested) {
+            curve_file.append(curve);
+        }
+        if (!points.empty()) {
+            points_file.append(points);
+        }
+        points.clear();
+        field.clear();
+        curve.clear();
+        field_requested = false;
+        curve_requested = false;
+        last = Clock::now();
+    }
+};
+
 /// A point's rows as text, made by the worker that ran the point, so that the in-order stage
 /// only appends bytes.
 struct PointRows {
@@ -389,6 +428,7 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     // (their rows are freed by TBB as usual); the error is rethrown once the pipeline is done.
     std::exception_ptr write_error;
     std::atomic<bool> write_failed{false};
+    PendingRows pending;
     arena.execute([&] {
         const auto filters =
             tbb::make_filter<void, InFlight>(
@@ -418,14 +458,18 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
                         const auto done = [&] { happens_before(&slots[item.slot]); };
                         if (write_error) return done();
                         try {
-                            // Field and curve rows first: a point's row in points.csv promises them.
                             if (rows.field_requested) {
-                                field.append(rows.field);
+                                pending.field_requested = true;
+                                pending.field += rows.field;
                             }
                             if (rows.curve_requested) {
-                                curve.append(rows.curve);
+                                pending.curve_requested = true;
+                                pending.curve += rows.curve;
                             }
-                            points.append(rows.points);
+                            pending.points += rows.points;
+                            if (pending.due()) {
+                                pending.flush(points, field, curve);
+                            }
                         } catch (...) {
                             write_error = std::current_exception();
                             write_failed.store(true);
@@ -443,6 +487,7 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
         tbb::parallel_pipeline(tokens, filters);
     });
     if (write_error) std::rethrow_exception(write_error);
+    pending.flush(points, field, curve);  // the rows of the last points, also when interrupted
     progress.finish();
     summary.points = written;
 

@@ -9,8 +9,9 @@
 ///   number of threads, shards (after merge) or resumes, the *_ms columns aside.
 /// - Memory is bounded by the number of points in flight (a few per thread), not by the sweep.
 /// - Every per-point step runs on the worker threads, the rows' text included; the one in-order
-///   stage only appends each point's bytes to its files and its cells to the tables, in point
-///   order.
+///   stage only appends each point's bytes to its files (in writes of a few dozen rows, at least
+///   every 200 ms, a point's field and curve rows before its row of points.csv) and its cells to
+///   the tables, in point order.
 /// - A file appears under its final name only when whole (see partial_file.hpp); manifest.json
 ///   is written after the points' files and marks the directory as finished.
 /// - One failing point is one row with its status and message, never a failed sweep.

@@ -141,6 +141,30 @@ TEST_CASE("whole-scene problems of sweep points are found before anything runs")
     CHECK(problems[1].message == "main 8 does not exist: the bed has 7 mains (at point 1: scene.bed.mains=7)");
 }
 
+TEST_CASE("point problems are reported in point order however the points were shared out") {
+    // 4000 points, checked on several threads when the machine has them: mains 6..9 (the fast
+    // axis) under 1000 tensions. Points with 6 or 7 mains have no main 8; the first of each is
+    // point 0 or 1 and every fourth point shows them again.
+    const auto problems = problems_of(specimen(R"("sweep": {"grid": [
+      {"path": "scene.mains.tension_N", "from": 100, "to": 299.8, "step": 0.2},
+      {"path": "scene.bed.mains", "from": 6, "to": 9, "step": 1}]},)"));
+    REQUIRE(problems.size() == 2);
+    CHECK(problems[0].message == "main 8 does not exist: the bed has 6 mains (at point 0: "
+                                 "scene.mains.tension_N=100.0, scene.bed.mains=6; and 999 more points)");
+    CHECK(problems[1].message == "main 8 does not exist: the bed has 7 mains (at point 1: "
+                                 "scene.mains.tension_N=100.0, scene.bed.mains=7; and 999 more points)");
+    // Mains 9..6 as the slow axis: the problems first show at points 2000 and 3000, in the
+    // shares of later threads, and are named by those points.
+    const auto late = problems_of(specimen(R"("sweep": {"grid": [
+      {"path": "scene.bed.mains", "from": 9, "to": 6, "step": -1},
+      {"path": "scene.mains.tension_N", "from": 100, "to": 299.8, "step": 0.2}]},)"));
+    REQUIRE(late.size() == 2);
+    CHECK(late[0].message == "main 8 does not exist: the bed has 7 mains (at point 2000: "
+                             "scene.bed.mains=7, scene.mains.tension_N=100.0; and 999 more points)");
+    CHECK(late[1].message == "main 8 does not exist: the bed has 6 mains (at point 3000: "
+                             "scene.bed.mains=6, scene.mains.tension_N=100.0; and 999 more points)");
+}
+
 TEST_CASE("tables: rows and columns must be swept, names unique") {
     const std::string sweep = R"("sweep": {"grid": [{"path": "scene.mains.tension_N", "values": [180, 200]},
                                                    {"path": "scene.load.angle_deg", "values": [0, 30]}]},)";

@@ -170,6 +170,7 @@ struct PointRows {
     bool curve_requested = false;
     bool ok = false;
     std::string plan;
+    double wall_ms = 0.0;
 };
 
 /// Fills `rows` with the record's text, reusing the strings' storage: a slot's buffers are
@@ -194,13 +195,22 @@ void format_rows(const PointRecord& record, PointRows& rows)
     }
     rows.ok = record.ok();
     rows.plan.assign(record.result.plan);
+    rows.wall_ms = record.wall_ms;
 }
 
-/// A point on its way through the pipeline: its index and the slot its rows are made in.
+/// Consecutive points of the shard on their way through the pipeline, its rows [first, first +
+/// size), and the slot their rows are made in. A block shares out the pipeline's own work (a
+/// task, two serial stages, the hand-over of the rows between cores) among its points.
 struct InFlight {
-    std::size_t point = 0;
+    std::size_t first = 0;
+    std::size_t size = 0;
     std::size_t slot = 0;
 };
+
+/// The most points a block holds, and the work it aims at: a block of cheap points takes about
+/// this long, a point that takes longer goes alone.
+constexpr std::size_t max_block = 32;
+constexpr double block_ms = 1.0;
 
 class Progress {
 public:
@@ -413,13 +423,18 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
                                     std::max<std::size_t>(threads, tbb::global_control::active_value(
                                                                        tbb::global_control::max_allowed_parallelism)));
     tbb::task_arena arena(static_cast<int>(threads));
-    // Each point in flight has a slot of reusable row buffers. At most `tokens` points are in
-    // flight and they leave the last stage in order, so when point k + tokens is dispatched
-    // point k has left it and slot (k mod tokens) is free again. Declared before
-    // `joined`, so that they are destroyed after it has joined the workers' writes.
+    // Each block in flight has a slot of reusable row buffers. At most `tokens` blocks are in
+    // flight and they leave the last stage in order, so when block k + tokens is dispatched
+    // block k has left it and slot (k mod tokens) is free again. Declared before `joined`, so
+    // that they are destroyed after it has joined the workers' writes.
     const std::size_t tokens = static_cast<std::size_t>(threads) * 4;
-    std::vector<PointRows> slots(tokens);
+    std::vector<std::vector<PointRows>> slots(tokens, std::vector<PointRows>(max_block));
     std::size_t dispatched = 0;
+    // The mean time of the points written so far sets the size of the next block: written by
+    // the last stage, read by the first, which run on different threads.
+    std::atomic<double> mean_point_ms{0.0};
+    double total_point_ms = 0.0;
+    std::size_t timed_points = 0;
     struct PipelineJoined {  // also when a filter throws: TBB has waited for every call by then
         char* sync;
         ~PipelineJoined() { happens_after(sync); }
@@ -429,57 +444,74 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     std::exception_ptr write_error;
     std::atomic<bool> write_failed{false};
     PendingRows pending;
+    const auto stopping = [&] {
+        return write_failed.load() || (options.stop != nullptr && options.stop->load());
+    };
     arena.execute([&] {
         const auto filters =
             tbb::make_filter<void, InFlight>(
                 tbb::filter_mode::serial_in_order,
                 [&](tbb::flow_control& control) -> InFlight {
-                    if (next_row >= count || write_failed.load() ||
-                        (options.stop != nullptr && options.stop->load())) {
+                    if (next_row >= count || stopping()) {
                         control.stop();
                         return {};
                     }
-                    return {shard.point(next_row++), dispatched++ % tokens};
+                    const double mean = mean_point_ms.load(std::memory_order_relaxed);
+                    // Blocks shrink towards the end (and stay single points in a small sweep),
+                    // so that the threads finish together and a stop leaves few points to finish.
+                    const std::size_t wanted = std::min(
+                        mean > 0.0 ? static_cast<std::size_t>(std::clamp(block_ms / mean, 1.0, double(max_block))) : 1,
+                        std::max<std::size_t>(1, (count - next_row) / (4 * tokens)));
+                    const InFlight block{next_row, std::min(wanted, count - next_row), dispatched++ % tokens};
+                    next_row += block.size;
+                    return block;
                 }) &
                 tbb::make_filter<InFlight, InFlight>(
                     tbb::filter_mode::parallel,
-                    [&](InFlight item) {
+                    [&](InFlight block) {
                         happens_after(&pipeline_start);
-                        happens_after(&slots[item.slot]);  // its last point was written
-                        format_rows(evaluate_point(expansion, item.point, options.simulate), slots[item.slot]);
-                        happens_before(&slots[item.slot]);
+                        happens_after(&slots[block.slot]);  // its last block was written
+                        for (std::size_t j = 0; j < block.size; ++j)
+                            format_rows(evaluate_point(expansion, shard.point(block.first + j), options.simulate),
+                                        slots[block.slot][j]);
+                        happens_before(&slots[block.slot]);
                         happens_before(&pipeline_end);
-                        return item;
+                        return block;
                     }) &
                 tbb::make_filter<InFlight, void>(
-                    tbb::filter_mode::serial_in_order, [&](InFlight item) {
-                        happens_after(&slots[item.slot]);
-                        const PointRows& rows = slots[item.slot];
-                        const auto done = [&] { happens_before(&slots[item.slot]); };
-                        if (write_error) return done();
-                        try {
-                            if (rows.field_requested) {
-                                pending.field_requested = true;
-                                pending.field += rows.field;
+                    tbb::filter_mode::serial_in_order, [&](InFlight block) {
+                        happens_after(&slots[block.slot]);
+                        const auto done = [&] { happens_before(&slots[block.slot]); };
+                        for (std::size_t j = 0; j < block.size && !write_error; ++j) {
+                            const PointRows& rows = slots[block.slot][j];
+                            try {
+                                if (rows.field_requested) {
+                                    pending.field_requested = true;
+                                    pending.field += rows.field;
+                                }
+                                if (rows.curve_requested) {
+                                    pending.curve_requested = true;
+                                    pending.curve += rows.curve;
+                                }
+                                pending.points += rows.points;
+                                if (pending.due()) {
+                                    pending.flush(points, field, curve);
+                                }
+                            } catch (...) {
+                                write_error = std::current_exception();
+                                write_failed.store(true);
+                                return done();
                             }
-                            if (rows.curve_requested) {
-                                pending.curve_requested = true;
-                                pending.curve += rows.curve;
-                            }
-                            pending.points += rows.points;
-                            if (pending.due()) {
-                                pending.flush(points, field, curve);
-                            }
-                        } catch (...) {
-                            write_error = std::current_exception();
-                            write_failed.store(true);
-                            return done();
+                            add_to_tables(rows.fields);
+                            summary.failures += rows.ok ? 0 : 1;
+                            ++summary.plans[rows.plan];
+                            total_point_ms += rows.wall_ms;
+                            ++timed_points;
+                            ++written;
+                            progress.update(written);
                         }
-                        add_to_tables(rows.fields);
-                        summary.failures += rows.ok ? 0 : 1;
-                        ++summary.plans[rows.plan];
-                        ++written;
-                        progress.update(written);
+                        mean_point_ms.store(total_point_ms / static_cast<double>(timed_points),
+                                            std::memory_order_relaxed);
                         done();
                     });
         // After the filters (and the captures they hold) are built, before any worker runs them.

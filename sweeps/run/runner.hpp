@@ -7,7 +7,9 @@
 /// Guarantees:
 /// - Rows are written in point order while the sweep runs; the files are the same bytes for any
 ///   number of threads, shards (after merge) or resumes, the *_ms columns aside.
-/// - Memory is bounded by the number of points in flight (a few per thread), not by the sweep.
+/// - Memory is bounded by the number of points in flight, not by the sweep: four blocks per
+///   thread of up to 32 consecutive points, as many as take about a millisecond (single points
+///   when points are slow, in a small sweep and towards the end).
 /// - Every per-point step runs on the worker threads, the rows' text included; the one in-order
 ///   stage only appends each point's bytes to its files (in writes of a few dozen rows, at least
 ///   every 200 ms, a point's field and curve rows before its row of points.csv) and its cells to
@@ -51,8 +53,8 @@ struct RunOptions {
     bool resume = false;            ///< continue an interrupted run in the same directory
     std::optional<Shard> shard;     ///< run only this shard's points
     bool progress = false;          ///< print a progress line on stderr
-    /// Polled before each point is dispatched (a signal handler sets it). Points in flight are
-    /// finished and written; the partial files stay for --resume.
+    /// Polled before each block of points is dispatched (a signal handler sets it). Points in
+    /// flight are finished and written; the partial files stay for --resume.
     const std::atomic<bool>* stop = nullptr;
     SimulateFunction simulate;      ///< empty: stringbed::simulate
 };

@@ -16,7 +16,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="$root/build/bench"
 sweep=1
 engine=1
-sweep_repeats=3
+sweep_repeats=5
 bench_flags=()
 while (($#)); do
     case "$1" in

@@ -182,7 +182,8 @@ void format_rows(const PointRecord& record, PointRows& rows)
     for (std::size_t k = 0; k < fields.size(); ++k) {
         rows.fields[k].assign(fields[k]);
     }
-    rows.points.assign(csv_row(fields));
+    rows.points.clear();
+    append_csv_row(rows.points, fields);
     rows.field_requested = record.field_requested;
     rows.curve_requested = record.curve_requested;
     rows.field.clear();

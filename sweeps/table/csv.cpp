@@ -35,34 +35,49 @@ std::string format_number(long long value)
     return {buffer.data(), end};
 }
 
-std::string quote_field(std::string_view field)
+namespace {
+
+/// Appends the field as quote_field gives it, without a string of its own.
+void append_field(std::string& out, std::string_view field)
 {
     if (field.find_first_of(",\"\r\n") == std::string_view::npos) {
-        return std::string(field);
+        out += field;
+        return;
     }
-    std::string quoted;
-    quoted.reserve(field.size() + 2);
-    quoted.push_back('"');
+    out.push_back('"');
     for (const char c : field) {
         if (c == '"') {
-            quoted.push_back('"');
+            out.push_back('"');
         }
-        quoted.push_back(c);
+        out.push_back(c);
     }
-    quoted.push_back('"');
+    out.push_back('"');
+}
+
+}  // namespace
+
+std::string quote_field(std::string_view field)
+{
+    std::string quoted;
+    append_field(quoted, field);
     return quoted;
+}
+
+void append_csv_row(std::string& row, const std::vector<std::string>& fields)
+{
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+        if (i > 0) {
+            row.push_back(',');
+        }
+        append_field(row, fields[i]);
+    }
+    row.push_back('\n');
 }
 
 std::string csv_row(const std::vector<std::string>& fields)
 {
     std::string row;
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-        if (i > 0) {
-            row.push_back(',');
-        }
-        row += quote_field(fields[i]);
-    }
-    row.push_back('\n');
+    append_csv_row(row, fields);
     return row;
 }
 

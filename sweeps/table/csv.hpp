@@ -21,6 +21,9 @@ std::string quote_field(std::string_view field);
 /// Fields quoted as needed, joined by ',', ending in '\n'.
 std::string csv_row(const std::vector<std::string>& fields);
 
+/// csv_row(fields) appended to `row`, reusing its storage.
+void append_csv_row(std::string& row, const std::vector<std::string>& fields);
+
 /// Reads RFC 4180 records one at a time (quoted fields may hold commas and line breaks).
 class CsvReader {
 public:

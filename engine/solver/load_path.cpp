@@ -20,9 +20,9 @@ double norm1(const SparseMatrix& a) {
     }
     return worst;
 }
-void note_condition(double condition, Result& result) {
-    result.condition = std::isnan(result.condition) ? condition : std::max(result.condition, condition);
-}
+/// Keeps in `slot` the largest value noted, `slot` starting as NaN (none noted yet).
+void keep_largest(double& slot, double value) { slot = std::isnan(slot) ? value : std::max(slot, value); }
+void note_condition(double condition, Result& result) { keep_largest(result.condition, condition); }
 }  // namespace
 
 void Factorizations::prepare(const SparseMatrix& pattern, bool in_plane) {
@@ -82,8 +82,7 @@ namespace {
 void note_residual(const SparseMatrix& k, const Vector& du, const Vector& rhs, Result& result) {
     const double norm = rhs.norm();
     if (norm == 0.0) return;
-    const double r = (k * du - rhs).norm() / norm;
-    result.residual = std::isnan(result.residual) ? r : std::max(result.residual, r);
+    keep_largest(result.residual, (k * du - rhs).norm() / norm);
 }
 }  // namespace
 
@@ -373,10 +372,7 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
                 piece.rate_x = updates.rate();
                 residual = (m_kxy * piece.rate_x - m_load.fx).norm();
             }
-            if (fx_norm > 0.0) {
-                const double r = residual / fx_norm;
-                result.residual = std::isnan(result.residual) ? r : std::max(result.residual, r);
-            }
+            if (fx_norm > 0.0) keep_largest(result.residual, residual / fx_norm);
         }
         if (m_plan.in_plane_y) {
             if (!factorize_in_plane(state, false, result, &slipped_y)) return false;

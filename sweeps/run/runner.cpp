@@ -168,8 +168,6 @@ struct PointRows {
     std::string curve;
     bool field_requested = false;
     bool curve_requested = false;
-    bool ok = false;
-    std::string plan;
     double wall_ms = 0.0;
 };
 
@@ -194,8 +192,6 @@ void format_rows(const PointRecord& record, PointRows& rows)
     if (record.curve_requested) {
         rows.curve.assign(curve_rows(record));
     }
-    rows.ok = record.ok();
-    rows.plan.assign(record.result.plan);
     rows.wall_ms = record.wall_ms;
 }
 
@@ -340,7 +336,10 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
         tables.emplace(config.tables, header, (dir / points_name).string());
     }
     long table_line = 1;  // the last line of points.csv the tables have seen
-    auto add_to_tables = [&](const std::vector<std::string>& fields) {
+    // What the summary and the tables take from each row of points.csv, kept or new.
+    auto account = [&](const std::vector<std::string>& fields) {
+        summary.failures += fields[status_column] == "ok" ? 0 : 1;
+        ++summary.plans[fields[plan_column]];
         if (!tables) {
             return;
         }
@@ -372,9 +371,7 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
                     return false;
                 }
                 ++kept;
-                add_to_tables(row);
-                summary.failures += row[status_column] == "ok" ? 0 : 1;
-                ++summary.plans[row[plan_column]];
+                account(row);
                 return true;
             });
         next_row = scan.rows;
@@ -435,7 +432,6 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     // the last stage, read by the first, which run on different threads.
     std::atomic<double> mean_point_ms{0.0};
     double total_point_ms = 0.0;
-    std::size_t timed_points = 0;
     struct PipelineJoined {  // also when a filter throws: TBB has waited for every call by then
         char* sync;
         ~PipelineJoined() { happens_after(sync); }
@@ -503,16 +499,15 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
                                 write_failed.store(true);
                                 return done();
                             }
-                            add_to_tables(rows.fields);
-                            summary.failures += rows.ok ? 0 : 1;
-                            ++summary.plans[rows.plan];
+                            account(rows.fields);
                             total_point_ms += rows.wall_ms;
-                            ++timed_points;
                             ++written;
                             progress.update(written);
                         }
-                        mean_point_ms.store(total_point_ms / static_cast<double>(timed_points),
-                                            std::memory_order_relaxed);
+                        const auto timed = written - summary.resumed_points;  // the points of this run
+                        if (timed > 0)
+                            mean_point_ms.store(total_point_ms / static_cast<double>(timed),
+                                                std::memory_order_relaxed);
                         done();
                     });
         // After the filters (and the captures they hold) are built, before any worker runs them.

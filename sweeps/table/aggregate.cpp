@@ -339,16 +339,6 @@ void index_header(Header& header, const std::vector<std::string>& names)
 
 }  // namespace
 
-void check_tables(const std::vector<TableSpec>& tables, const std::vector<std::string>& header)
-{
-    check_names(tables);
-    Header known;
-    known.file = "points.csv";
-    index_header(known, header);
-    for (const auto& table : tables) {
-        const Pivot pivot(table, known);
-    }
-}
 
 struct TableBuilder::State {
     State(const std::vector<TableSpec>& tables, const std::vector<std::string>& names, std::string file)
@@ -403,6 +393,11 @@ void TableBuilder::write(const std::filesystem::path& out_dir) const
         write_file_aside(out_dir, pivot.spec().name + ".csv", pivot.render());
     }
     write_file_aside(out_dir, "summary.csv", m_state->summary.render());
+}
+
+void check_tables(const std::vector<TableSpec>& tables, const std::vector<std::string>& header)
+{
+    (void)TableBuilder(tables, header, "points.csv");  // its constructor makes every check
 }
 
 void write_tables(const std::vector<TableSpec>& tables, const std::filesystem::path& points_csv,

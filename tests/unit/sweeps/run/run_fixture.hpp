@@ -5,15 +5,13 @@
 #include "sweeps/config/config.hpp"
 #include "sweeps/run/row.hpp"
 #include "sweeps/table/csv.hpp"
+#include "tests/support/scratch_dir.hpp"
 
-#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 namespace stringbed::sweeps::test {
 
@@ -41,38 +39,8 @@ inline Config small_config(std::vector<std::string> sets = {})
     return load_config(small_sweep, "small_sweep", options);
 }
 
-/// A fresh directory under the system's temporary directory, removed with the object.
-class TempDir {
-public:
-    TempDir()
-    {
-        static std::atomic<int> counter{0};
-        m_path = std::filesystem::temp_directory_path() /
-                 ("stringbed-run-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-        std::filesystem::remove_all(m_path);
-        std::filesystem::create_directories(m_path);
-    }
-    ~TempDir()
-    {
-        std::error_code ignored;
-        std::filesystem::remove_all(m_path, ignored);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    [[nodiscard]] const std::filesystem::path& path() const { return m_path; }
-    [[nodiscard]] std::filesystem::path operator/(const std::string& name) const { return m_path / name; }
-
-private:
-    std::filesystem::path m_path;
-};
-
-inline std::string read_text(const std::filesystem::path& file)
-{
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using stringbed::testing::read_text;
+using stringbed::testing::ScratchDir;
 
 inline std::vector<std::vector<std::string>> read_records(const std::filesystem::path& file)
 {

@@ -37,7 +37,7 @@ std::string merge_error(const fs::path& dir)
 TEST_CASE("shards merged equal one run, for several shard counts")
 {
     const Config config = small_config();
-    TempDir whole;
+    ScratchDir whole;
     {
         RunOptions options;
         options.out_dir = whole.path();
@@ -46,7 +46,7 @@ TEST_CASE("shards merged equal one run, for several shard counts")
     }
     for (std::size_t n : {1u, 3u, 20u}) {  // 20 shards: more shards than points
         CAPTURE(n);
-        TempDir dir;
+        ScratchDir dir;
         for (std::size_t k = 0; k < n; ++k) {
             run_shard(config, dir.path(), k, n);
         }
@@ -79,7 +79,7 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
 
     SUBCASE("a missing shard")
     {
-        TempDir dir;
+        ScratchDir dir;
         run_shard(config, dir.path(), 0, 3);
         run_shard(config, dir.path(), 2, 3);
         CHECK(merge_error(dir.path()).find("shard-1-of-3: missing") != std::string::npos);
@@ -87,7 +87,7 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
     }
     SUBCASE("an unfinished shard")
     {
-        TempDir dir;
+        ScratchDir dir;
         run_shard(config, dir.path(), 0, 2);
         run_shard(config, dir.path(), 1, 2);
         fs::remove(dir / "shard-1-of-2" / "manifest.json");
@@ -96,21 +96,21 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
     }
     SUBCASE("shards of two configs")
     {
-        TempDir dir;
+        ScratchDir dir;
         run_shard(config, dir.path(), 0, 2);
         run_shard(small_config({"scene.friction.mu=0.3"}), dir.path(), 1, 2);
         CHECK(merge_error(dir.path()).find("another config") != std::string::npos);
     }
     SUBCASE("shard folders of two shard counts")
     {
-        TempDir dir;
+        ScratchDir dir;
         run_shard(config, dir.path(), 0, 2);
         run_shard(config, dir.path(), 0, 3);
         CHECK(merge_error(dir.path()).find("different counts") != std::string::npos);
     }
     SUBCASE("a row lost from a shard")
     {
-        TempDir dir;
+        ScratchDir dir;
         run_shard(config, dir.path(), 0, 2);
         run_shard(config, dir.path(), 1, 2);
         const fs::path file = dir / "shard-1-of-2" / "points.csv";
@@ -123,7 +123,7 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
     }
     SUBCASE("a row with a wrong parameter hash")
     {
-        TempDir dir;
+        ScratchDir dir;
         run_shard(config, dir.path(), 0, 2);
         run_shard(config, dir.path(), 1, 2);
         const fs::path file = dir / "shard-0-of-2" / "points.csv";
@@ -138,7 +138,7 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
     }
     SUBCASE("no shards at all")
     {
-        TempDir dir;
+        ScratchDir dir;
         CHECK(merge_error(dir.path()).find("no shard-K-of-N folders") != std::string::npos);
     }
 }
@@ -146,7 +146,7 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
 TEST_CASE("a shard writes into its own folder and resumes there")
 {
     const Config config = small_config();
-    TempDir dir;
+    ScratchDir dir;
     run_shard(config, dir.path(), 1, 2);
     CHECK(fs::exists(dir / "shard-1-of-2" / "points.csv"));
     CHECK_FALSE(fs::exists(dir / "points.csv"));

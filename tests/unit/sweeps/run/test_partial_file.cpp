@@ -8,12 +8,12 @@
 #include <unistd.h>
 
 using namespace stringbed::sweeps;
-using stringbed::sweeps::test::TempDir;
+using stringbed::sweeps::test::ScratchDir;
 using stringbed::sweeps::test::read_text;
 
 TEST_CASE("a partial file appears under its name only on commit")
 {
-    TempDir dir;
+    ScratchDir dir;
     PartialFile file = PartialFile::create(dir.path(), "points.csv");
     file.append("a,b\n");
     CHECK(std::filesystem::exists(dir / ".points.csv.partial"));
@@ -27,7 +27,7 @@ TEST_CASE("a partial file appears under its name only on commit")
 
 TEST_CASE("reopen cuts a partial file and appends after the kept bytes")
 {
-    TempDir dir;
+    ScratchDir dir;
     {
         PartialFile file = PartialFile::create(dir.path(), "x.csv");
         file.append("head\nrow1\nrow2\nro");
@@ -40,7 +40,7 @@ TEST_CASE("reopen cuts a partial file and appends after the kept bytes")
 
 TEST_CASE("a partial file being written cannot be opened by a second writer")
 {
-    TempDir dir;
+    ScratchDir dir;
     PartialFile first = PartialFile::create(dir.path(), "points.csv");
     first.append("header\nrow\n");
     CHECK_THROWS_AS((void)PartialFile::create(dir.path(), "points.csv"), OutputBusy);
@@ -68,14 +68,14 @@ TEST_CASE("a full disk is an IoError naming the file")
 
 TEST_CASE("an output directory that cannot be created is an IoError")
 {
-    TempDir dir;
+    ScratchDir dir;
     { PartialFile f = PartialFile::create(dir.path(), "file"); f.commit(); }
     CHECK_THROWS_AS(create_output_directory(dir / "file" / "sub"), IoError);
 }
 
 TEST_CASE("prefix scan keeps canonical, accepted, complete rows")
 {
-    TempDir dir;
+    ScratchDir dir;
     const auto file = dir / "p.csv";
     const std::vector<std::string> header{"point", "v"};
     const auto accept_all = [](const std::vector<std::string>&) { return true; };

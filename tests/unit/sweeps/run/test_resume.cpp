@@ -7,6 +7,8 @@
 
 #include <doctest/doctest.h>
 
+#include <atomic>
+
 using namespace stringbed;
 using namespace stringbed::sweeps;
 using namespace stringbed::sweeps::test;
@@ -65,10 +67,10 @@ void write(const fs::path& file, const std::string& text)
 TEST_CASE("a run stopped by the stop flag resumes to the uninterrupted result")
 {
     const Config config = small_config();
-    TempDir whole;
+    ScratchDir whole;
     run_into(config, whole.path(), 2);
 
-    TempDir dir;
+    ScratchDir dir;
     std::atomic<bool> stop{false};
     std::atomic<int> calls{0};
     RunOptions options;
@@ -107,7 +109,7 @@ TEST_CASE("a run stopped by the stop flag resumes to the uninterrupted result")
 TEST_CASE("resume from a truncated partial with a torn last line")
 {
     const Config config = small_config();
-    TempDir whole;
+    ScratchDir whole;
     run_into(config, whole.path(), 2);
     const std::string points = read_text(whole / "points.csv");
     const std::string field = read_text(whole / "field.csv");
@@ -117,7 +119,7 @@ TEST_CASE("resume from a truncated partial with a torn last line")
     // (written before their point's row) through point 8, field also half a row of point 9.
     for (std::size_t torn_bytes : {0u, 1u, 17u, 60u}) {
         CAPTURE(torn_bytes);
-        TempDir dir;
+        ScratchDir dir;
         write(partial_path(dir.path(), "points.csv"), cut(points, 8, torn_bytes));
         write(partial_path(dir.path(), "field.csv"), cut_after_point(field, 8, 11));
         write(partial_path(dir.path(), "curve.csv"), cut_after_point(curve, 8, 0));
@@ -137,13 +139,13 @@ TEST_CASE("resume from a truncated partial with a torn last line")
 TEST_CASE("resume keeps only the rows that match the expansion")
 {
     const Config config = small_config();
-    TempDir whole;
+    ScratchDir whole;
     run_into(config, whole.path(), 2);
     const std::string points = read_text(whole / "points.csv");
 
     SUBCASE("a row whose parameter hash differs ends the kept prefix")
     {
-        TempDir dir;
+        ScratchDir dir;
         std::string partial = cut(points, 10, 0);
         const Expansion expansion(config);
         const std::string hash = expansion.parameter_hash(4);
@@ -156,17 +158,17 @@ TEST_CASE("resume keeps only the rows that match the expansion")
     SUBCASE("a partial of another config keeps nothing")
     {
         const Config other = small_config({"scene.friction.mu=0.3"});
-        TempDir dir;
+        ScratchDir dir;
         write(partial_path(dir.path(), "points.csv"), cut(points, 10, 0));
         const RunSummary resumed = run_into(other, dir.path(), 2, true);
         CHECK(resumed.resumed_points == 0);
-        TempDir fresh;
+        ScratchDir fresh;
         run_into(other, fresh.path(), 2);
         check_same_results(fresh.path(), dir.path());
     }
     SUBCASE("finished files without a manifest (a crash between the renames) are rescanned")
     {
-        TempDir dir;
+        ScratchDir dir;
         fs::copy(whole / "points.csv", dir / "points.csv");
         fs::copy(whole / "field.csv", dir / "field.csv");
         fs::copy(whole / "curve.csv", dir / "curve.csv");
@@ -177,7 +179,7 @@ TEST_CASE("resume keeps only the rows that match the expansion")
     }
     SUBCASE("resume into an empty directory is a fresh run")
     {
-        TempDir dir;
+        ScratchDir dir;
         const RunSummary resumed = run_into(config, dir / "new", 2, true);
         CHECK(resumed.resumed_points == 0);
         check_same_results(whole.path(), dir / "new");

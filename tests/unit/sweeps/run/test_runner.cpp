@@ -8,6 +8,7 @@
 
 #include <doctest/doctest.h>
 
+#include <atomic>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -32,7 +33,7 @@ TEST_CASE("rows come in point order and match the engine run point by point")
 {
     const Config config = small_config();
     const Expansion expansion(config);
-    TempDir dir;
+    ScratchDir dir;
     const RunSummary summary = run_into(config, dir.path(), 3);
     CHECK(summary.points == 18);
     CHECK_FALSE(summary.interrupted);
@@ -89,8 +90,8 @@ TEST_CASE("rows come in point order and match the engine run point by point")
 TEST_CASE("one thread and four threads write the same bytes, timings aside")
 {
     const Config config = small_config();
-    TempDir one;
-    TempDir four;
+    ScratchDir one;
+    ScratchDir four;
     run_into(config, one.path(), 1);
     run_into(config, four.path(), 4);
     for (const char* name : {"points.csv", "field.csv", "curve.csv"}) {
@@ -107,7 +108,7 @@ TEST_CASE("one thread and four threads write the same bytes, timings aside")
 TEST_CASE("an exception or a failed status in one point is one row, not a failed sweep")
 {
     const Config config = small_config();
-    TempDir dir;
+    ScratchDir dir;
     RunOptions options;
     options.out_dir = dir.path();
     options.jobs = 2;
@@ -142,7 +143,7 @@ TEST_CASE("an exception or a failed status in one point is one row, not a failed
 TEST_CASE("an existing result is refused without --resume")
 {
     const Config config = small_config();
-    TempDir dir;
+    ScratchDir dir;
     run_into(config, dir.path(), 2);
     const std::string before = read_text(dir / "points.csv");
     try {
@@ -154,7 +155,7 @@ TEST_CASE("an existing result is refused without --resume")
     CHECK(read_text(dir / "points.csv") == before);
 
     // A partial file is refused too, with the hint to resume.
-    TempDir partial;
+    ScratchDir partial;
     { PartialFile f = PartialFile::create(partial.path(), "points.csv"); f.append("point\n"); }
     try {
         run_into(config, partial.path(), 2);
@@ -176,7 +177,7 @@ TEST_CASE("an existing result is refused without --resume")
 TEST_CASE("an output directory that cannot be created is an IoError and writes nothing")
 {
     const Config config = small_config();
-    TempDir dir;
+    ScratchDir dir;
     { std::ofstream(dir / "file") << "x"; }
     CHECK_THROWS_AS(run_into(config, dir / "file" / "out", 1), IoError);
 }
@@ -186,7 +187,7 @@ TEST_CASE("points run concurrently, at most --jobs at a time")
     const Config config = small_config();
     std::atomic<int> in_flight{0};
     std::atomic<int> most{0};
-    TempDir dir;
+    ScratchDir dir;
     RunOptions options;
     options.out_dir = dir.path();
     options.jobs = 3;
@@ -212,10 +213,10 @@ TEST_CASE("a whole run writes the tables write_tables makes from its points.csv"
                      "columns": "scene.load.force_N", "reduce": "mean"},
                     {"name": "slipped", "value": "slipped", "rows": "scene.load.angle_deg", "reduce": "max"}])"});
     REQUIRE(config.tables.size() == 2);
-    TempDir dir;
+    ScratchDir dir;
     const RunSummary summary = run_into(config, dir.path(), 2);
     CHECK(summary.tables_error.empty());
-    TempDir again;
+    ScratchDir again;
     write_tables(config, dir / "points.csv", again.path());
     for (const char* name : {"by_tension.csv", "slipped.csv", "summary.csv"}) {
         CAPTURE(name);
@@ -232,7 +233,7 @@ TEST_CASE("a table that cannot take a row stops the tables, not the run")
     // "plan" is text: its mean is refused at the first ok row, line 2 of points.csv.
     const Config config = small_config(
         {R"(tables=[{"name": "plans", "value": "plan", "rows": "scene.mains.tension_N", "reduce": "mean"}])"});
-    TempDir dir;
+    ScratchDir dir;
     const RunSummary summary = run_into(config, dir.path(), 2);
     CHECK_MESSAGE(summary.tables_error.find("points.csv:2: table \"plans\"") != std::string::npos,
                   summary.tables_error);
@@ -246,7 +247,7 @@ TEST_CASE("a table that cannot take a row stops the tables, not the run")
 TEST_CASE("a shard writes no tables: they come from the merged points.csv")
 {
     const Config config = small_config();
-    TempDir dir;
+    ScratchDir dir;
     RunOptions options;
     options.out_dir = dir.path();
     options.shard = Shard{0, 2};

@@ -1,7 +1,7 @@
 #include "sweeps/table/aggregate.hpp"
 
 #include "sweeps/table/csv.hpp"
-#include "table_test_files.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 #include <doctest/doctest.h>
 
@@ -9,8 +9,8 @@
 #include <string>
 
 using namespace stringbed::sweeps;
-using stringbed::sweeps::testing::read_text;
-using stringbed::sweeps::testing::ScratchDir;
+using stringbed::testing::read_text;
+using stringbed::testing::ScratchDir;
 
 namespace {
 

@@ -1,6 +1,6 @@
 #include "sweeps/table/compare.hpp"
 
-#include "table_test_files.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 #include <doctest/doctest.h>
 
@@ -9,7 +9,7 @@
 #include <string>
 
 using namespace stringbed::sweeps;
-using stringbed::sweeps::testing::ScratchDir;
+using stringbed::testing::ScratchDir;
 
 namespace {
 

@@ -123,10 +123,7 @@ int run_command(const RunArgs& args)
     } catch (const sweeps::OutputBusy& error) {
         report_error(error.what());
         return exit_usage;
-    } catch (const sweeps::IoError& error) {
-        report_error(error.what());
-        return exit_io;
-    } catch (const std::exception& error) {
+    } catch (const std::exception& error) {  // IoError and any other failure to write
         report_error(error.what());
         return exit_io;
     }

@@ -441,15 +441,13 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     std::exception_ptr write_error;
     std::atomic<bool> write_failed{false};
     PendingRows pending;
-    const auto stopping = [&] {
-        return write_failed.load() || (options.stop != nullptr && options.stop->load());
-    };
     arena.execute([&] {
         const auto filters =
             tbb::make_filter<void, InFlight>(
                 tbb::filter_mode::serial_in_order,
                 [&](tbb::flow_control& control) -> InFlight {
-                    if (next_row >= count || stopping()) {
+                    if (next_row >= count || write_failed.load() ||
+                        (options.stop != nullptr && options.stop->load())) {
                         control.stop();
                         return {};
                     }

@@ -100,13 +100,26 @@ class Sweep:
         print(f"uninterrupted run: {self.points} points in {self.seconds:.2f} s, "
               f"files {sorted(self.expected)} and tables {self.tables}")
 
-    def command(self, out, *extra, jobs=2):
-        return [self.binary, "run", self.config, "--out", out, "--jobs", str(jobs), *extra]
+    def command(self, out, *extra, jobs=2, binary=None, config=None):
+        return [binary or self.binary, "run", config or self.config, "--out", out, "--jobs", str(jobs), *extra]
 
     def run(self, out, *extra, jobs=2, user=None, timeout=300):
-        command = self.command(out, *extra, jobs=jobs)
-        if user is not None:
-            command = ["setpriv", f"--reuid={user}", f"--regid={user}", "--clear-groups", *command]
+        if user is None:
+            command = self.command(out, *extra, jobs=jobs)
+        else:
+            # Another user runs copies of the binary and the config kept in the work directory:
+            # the source and build trees may lie where only their owner can look (a clone under
+            # `mktemp -d`), and what is tested is the output directory's permission.
+            shared = os.path.join(self.work, "shared")
+            if not os.path.isdir(shared):
+                os.makedirs(shared)
+                shutil.copy2(self.binary, shared)
+                shutil.copy2(self.config, shared)
+                os.chmod(shared, 0o755)
+            command = ["setpriv", f"--reuid={user}", f"--regid={user}", "--clear-groups",
+                       *self.command(out, *extra, jobs=jobs,
+                                     binary=os.path.join(shared, os.path.basename(self.binary)),
+                                     config=os.path.join(shared, os.path.basename(self.config)))]
         return subprocess.run(command, capture_output=True, text=True, timeout=timeout)
 
     def start(self, out, *extra):

@@ -32,6 +32,16 @@ inline std::vector<Diagnostic> problems_of(const std::string& text, const LoadOp
     return {};
 }
 
+/// The problems to_scene reports for a scene document, or none when it builds.
+inline std::vector<Diagnostic> scene_problems_of(const nlohmann::json& scene) {
+    try {
+        (void)to_scene(scene);
+    } catch (const ConfigError& e) {
+        return e.diagnostics();
+    }
+    return {};
+}
+
 /// The one problem at `pointer`; fails the test when there is not exactly one.
 inline Diagnostic problem_at(const std::vector<Diagnostic>& problems, const std::string& pointer) {
     std::vector<Diagnostic> found;

@@ -146,14 +146,10 @@ TEST_CASE("a head the numbers cannot make is a diagnostic at /scene/bed, with he
     json scene = load_config(with_bed(R"("shape": "preset", "preset": "16x19-100")"), "t.json").document.at("scene");
     scene["bed"] = {{"shape", "ellipse"}, {"length_mm", 300.0}, {"width_mm", 100.0},
                     {"mains", 16}, {"main_spacing_mm", 12.0}, {"crosses", 19}, {"cross_spacing_mm", 13.0}};
-    try {
-        (void)to_scene(scene);
-        FAIL("expected a ConfigError");
-    } catch (const ConfigError& e) {
-        REQUIRE(e.diagnostics().size() == 1);
-        CHECK(e.diagnostics()[0].pointer == "/scene/bed");
-        CHECK(contains(e.diagnostics()[0].message, "outside the outline's half width 50 mm"));
-    }
+    const auto problems = scene_problems_of(scene);
+    REQUIRE(problems.size() == 1);
+    CHECK(problems[0].pointer == "/scene/bed");
+    CHECK(contains(problems[0].message, "outside the outline's half width 50 mm"));
 }
 
 TEST_CASE("a sweep with an impossible bed at some point names the point") {

@@ -86,16 +86,12 @@ TEST_CASE("to_scene: every value given reaches its field") {
 TEST_CASE("to_scene: a load on a crossing the bed does not have") {
     json scene = scene_of(specimen());
     scene["load"]["at"] = {{"main", 20}, {"cross", 17}};
-    try {
-        (void)to_scene(scene);
-        FAIL("expected a ConfigError");
-    } catch (const ConfigError& e) {
-        REQUIRE(e.diagnostics().size() == 2);
-        CHECK(e.diagnostics()[0].pointer == "/scene/load/at/main");
-        CHECK(e.diagnostics()[0].message == "main 20 does not exist: the bed has 16 mains");
-        CHECK(e.diagnostics()[1].pointer == "/scene/load/at/cross");
-        CHECK(e.diagnostics()[1].message == "cross 17 does not exist: the bed has 16 crosses");
-    }
+    const auto built = scene_problems_of(scene);
+    REQUIRE(built.size() == 2);
+    CHECK(built[0].pointer == "/scene/load/at/main");
+    CHECK(built[0].message == "main 20 does not exist: the bed has 16 mains");
+    CHECK(built[1].pointer == "/scene/load/at/cross");
+    CHECK(built[1].message == "cross 17 does not exist: the bed has 16 crosses");
     // load_config finds it too, with the file's name.
     const auto problems = problems_of(specimen("", R"("at": {"main": 20, "cross": 8})"));
     REQUIRE(problems.size() == 1);
@@ -106,14 +102,10 @@ TEST_CASE("to_scene: check_scene's reasons become diagnostics at their pointer")
     // The schema would refuse this; a scene edited after checking reaches check_scene.
     json scene = scene_of(specimen());
     scene["friction"]["slip_mm"] = -1.0;
-    try {
-        (void)to_scene(scene);
-        FAIL("expected a ConfigError");
-    } catch (const ConfigError& e) {
-        REQUIRE(e.diagnostics().size() == 1);
-        CHECK(e.diagnostics()[0].pointer == "/scene/friction/slip_mm");
-        CHECK(contains(e.diagnostics()[0].message, "must be > 0"));
-    }
+    const auto problems = scene_problems_of(scene);
+    REQUIRE(problems.size() == 1);
+    CHECK(problems[0].pointer == "/scene/friction/slip_mm");
+    CHECK(contains(problems[0].message, "must be > 0"));
     json broken = scene_of(specimen());
     broken.erase("solver");
     CHECK_THROWS_AS((void)to_scene(broken), ConfigError);

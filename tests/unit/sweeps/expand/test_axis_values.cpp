@@ -1,5 +1,6 @@
 // Axis values: a range kept as its rule, its values computed from their index, stored as the
 // schema normalises them; listed values as listed.
+#include "../config/config_test_support.hpp"
 #include "sweeps/expand/axis_values.hpp"
 #include "sweeps/expand/expand.hpp"
 
@@ -8,6 +9,7 @@
 #include <cmath>
 
 using namespace stringbed::sweeps;
+using namespace stringbed::sweeps::testing;
 using nlohmann::json;
 
 namespace {
@@ -19,12 +21,7 @@ Range range_of(const char* axis, std::size_t max_values = 10'000'000) {
     return range;
 }
 
-Config config_with(const std::string& sweep) {
-    return load_config(R"({"name": "t", "scene": {
-      "bed": {"shape": "rectangle", "mains": 16, "crosses": 16, "main_spacing_mm": 12.0, "cross_spacing_mm": 12.0},
-      "load": {"at": {"main": 8, "cross": 8}}}, )" + sweep + "}",
-                       "t.json");
-}
+Config config_with(const std::string& sweep) { return load_config(specimen(sweep + ","), "t.json"); }
 }  // namespace
 
 TEST_CASE("a range's value k comes from k alone: the decimals a reader expects, in any order") {
@@ -90,16 +87,13 @@ TEST_CASE("range values are stored as the schema normalises the parameter's numb
 }
 
 TEST_CASE("a range with a value the schema refuses is reported value by value, as before") {
-    try {
-        (void)config_with(R"("sweep": {"grid": [{"path": "scene.bed.mains", "from": 12, "to": 15, "count": 7}]})");
-        FAIL("a non-integral number of mains loaded");
-    } catch (const ConfigError& e) {
-        // 12, 12.5, ..., 15: the three halves at 1, 3, 5 are not integers.
-        REQUIRE(e.diagnostics().size() == 3);
-        CHECK(e.diagnostics()[0].pointer == "/sweep/grid/0");
-        CHECK(e.diagnostics()[0].message.find("range value 1 (12.5)") == 0);
-        CHECK(e.diagnostics()[2].message.find("range value 5 (14.5)") == 0);
-    }
+    const auto problems =
+        problems_of(specimen(R"("sweep": {"grid": [{"path": "scene.bed.mains", "from": 12, "to": 15, "count": 7}]},)"));
+    // 12, 12.5, ..., 15: the three halves at 1, 3, 5 are not integers.
+    REQUIRE(problems.size() == 3);
+    CHECK(problems[0].pointer == "/sweep/grid/0");
+    CHECK(problems[0].message.find("range value 1 (12.5)") == 0);
+    CHECK(problems[2].message.find("range value 5 (14.5)") == 0);
 }
 
 TEST_CASE("listed and computed values compare by their values") {
@@ -135,14 +129,11 @@ TEST_CASE("Expansion::point: values, scene and hash together, equal to each aske
 }
 
 TEST_CASE("a long range whose values leave the bounds: the first three named, the rest counted") {
-    try {
-        (void)config_with(R"("sweep": {"grid": [{"path": "scene.mains.tension_N", "from": -1000, "to": 1000, "count": 2001}]})");
-        FAIL("tensions <= 0 loaded");
-    } catch (const ConfigError& e) {
-        // -1000, -999, ..., 0 are not > 0: 1001 values.
-        REQUIRE(e.diagnostics().size() == 4);
-        CHECK(e.diagnostics()[0].message.find("range value 0 (-1000.0)") == 0);
-        CHECK(e.diagnostics()[2].message.find("range value 2 (-998.0)") == 0);
-        CHECK(e.diagnostics()[3].message == "... and 998 more range values out of bounds");
-    }
+    const auto problems = problems_of(
+        specimen(R"("sweep": {"grid": [{"path": "scene.mains.tension_N", "from": -1000, "to": 1000, "count": 2001}]},)"));
+    // -1000, -999, ..., 0 are not > 0: 1001 values.
+    REQUIRE(problems.size() == 4);
+    CHECK(problems[0].message.find("range value 0 (-1000.0)") == 0);
+    CHECK(problems[2].message.find("range value 2 (-998.0)") == 0);
+    CHECK(problems[3].message == "... and 998 more range values out of bounds");
 }

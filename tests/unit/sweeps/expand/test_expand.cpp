@@ -1,4 +1,5 @@
 // Expansion: the order list x zip x grid, indices from mixed-radix digits, scenes and hashes.
+#include "../config/config_test_support.hpp"
 #include "sweeps/expand/expand.hpp"
 
 #include <doctest/doctest.h>
@@ -6,21 +7,17 @@
 #include <set>
 
 using namespace stringbed::sweeps;
+using namespace stringbed::sweeps::testing;
 using nlohmann::json;
 
 namespace {
 Config config_with(const std::string& sweep, const LoadOptions& options = {}) {
-    return load_config(R"({"name": "t", "scene": {
-      "bed": {"shape": "rectangle", "mains": 16, "crosses": 16, "main_spacing_mm": 12.0, "cross_spacing_mm": 12.0},
-      "load": {"at": {"main": 8, "cross": 8}}}, )" + sweep + "}",
-                       "t.json", options);
+    return load_config(specimen(sweep + ","), "t.json", options);
 }
 }  // namespace
 
 TEST_CASE("no sweep: one point, the base scene") {
-    const Config c = load_config(R"({"name": "t", "scene": {
-      "bed": {"shape": "rectangle", "mains": 16, "crosses": 16, "main_spacing_mm": 12.0, "cross_spacing_mm": 12.0},
-      "load": {"at": {"main": 8, "cross": 8}}}})", "t.json");
+    const Config c = load_config(specimen(), "t.json");
     const Expansion e(c);
     CHECK(e.size() == 1);
     CHECK(e.paths().empty());

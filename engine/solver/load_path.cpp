@@ -454,7 +454,7 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
         double lambda;
         Vector g;
         Vector dg_left, dg_right;  // g' along the piece that ends here and the one that starts here
-        // When set: p with [g' along a piece]_load ~ -p . rate of that piece (see `variation`).
+        // When set: p with [g' along a piece]_load ~ -p . rate of that piece (keep_jump_weights).
         std::optional<InPlaneState> jump_weights;
     };
     const size_t last = pieces.size() - 1;  // event j, 1 <= j <= last, starts piece j
@@ -581,12 +581,12 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
             if (above == end || (above != begin && centre - std::prev(above)->lambda0 < above->lambda0 - centre))
                 --split;
             if (!sample(split - 1, split, pieces[split].lambda0, mid)) return state;
-            // Either half that still holds events is judged by the variation from mid's weights.
+            // Either half that still holds events is judged by kink_bound with mid's weights.
             if (split > iv.first_event || split + 1 < iv.end_event) keep_jump_weights(split, mid);
         }
         const Vector halves = hermite(iv.a, mid) + hermite(mid, iv.b);
         const Vector correction = one_piece ? Vector((halves - whole) / 15.0) : Vector::Zero(whole.size());
-        const double err = std::abs((one_piece ? correction : Vector(halves - whole))[m_load_node]);
+        const double err = std::abs(one_piece ? correction[m_load_node] : (halves - whole)[m_load_node]);
         // Halves that still hold events are not accepted on that comparison, which says little of
         // their own error; each is tested again on its own.
         const bool smooth_halves = one_piece || (split == iv.first_event && split + 1 == iv.end_event);

@@ -166,16 +166,18 @@ public:
         return nlohmann::json::parse(raw).get<std::string>();
     }
 
-    /// Offset of member `token` of the object or array at p, or npos.
-    std::size_t child(std::size_t p, const std::string& token) const {
+    /// Offset of member `token` of the object or array at p, or npos. In an object, of the value
+    /// of the `occurrence`-th member (0-based) with that key, or with `key` set, of its key.
+    std::size_t child(std::size_t p, const std::string& token, int occurrence = 0, bool key = false) const {
         if (p >= m_text.size()) return std::string_view::npos;
         if (m_text[p] == '{') {
             p = skip_space(p + 1);
             while (p < m_text.size() && m_text[p] == '"') {
-                const std::string key = key_at(p);
+                const std::size_t key_offset = p;
+                const bool match = key_at(p) == token;
                 p = skip_space(skip_string(p));  // at ':'
                 const std::size_t value = skip_space(p + 1);
-                if (key == token) return value;
+                if (match && occurrence-- == 0) return key ? key_offset : value;
                 p = skip_space(skip_value(value));
                 if (p < m_text.size() && m_text[p] == ',') p = skip_space(p + 1);
             }
@@ -217,18 +219,36 @@ std::vector<std::string> pointer_tokens(std::string_view pointer) {
     return tokens;
 }
 
-}  // namespace
-
-std::size_t locate(std::string_view text, std::string_view pointer) {
-    const Scanner scanner(text);
+/// Offset of the value at `tokens` (as far as the text goes), from the document's start.
+std::size_t locate_tokens(const Scanner& scanner, std::string_view text, const std::vector<std::string>& tokens) {
     std::size_t p = scanner.skip_space(text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0);
-    for (const auto& token : pointer_tokens(pointer)) {
+    for (const auto& token : tokens) {
         const std::size_t next = scanner.child(p, token);
         if (next == std::string_view::npos) break;
         p = next;
     }
     return p;
 }
+
+}  // namespace
+
+std::size_t locate(std::string_view text, std::string_view pointer) {
+    return locate_tokens(Scanner(text), text, pointer_tokens(pointer));
+}
+
+namespace {
+/// Offset of the second occurrence of the last key of `pointer` in its object (the text is
+/// well-formed JSON and has that key twice there).
+std::size_t locate_repeated_key(std::string_view text, std::string_view pointer) {
+    const Scanner scanner(text);
+    std::vector<std::string> tokens = pointer_tokens(pointer);
+    if (tokens.empty()) return locate(text, pointer);
+    const std::string key = tokens.back();
+    tokens.pop_back();
+    const std::size_t second = scanner.child(locate_tokens(scanner, text, tokens), key, 1, true);
+    return second == std::string_view::npos ? locate(text, pointer) : second;
+}
+}  // namespace
 
 TextPosition position_of(std::string_view text, std::size_t offset) {
     TextPosition p;
@@ -297,7 +317,10 @@ std::optional<nlohmann::json> parse_json_text(std::string_view text, std::vector
     try {
         auto document = nlohmann::json::parse(text.begin(), text.end(), callback);
         if (!duplicate.empty()) {
-            out.push_back({duplicate, 0, 0, "the key appears twice in its object; keep one"});
+            Diagnostic d = at(text, locate_repeated_key(text, duplicate),
+                              "the key appears twice in its object; keep one");
+            d.pointer = duplicate;
+            out.push_back(std::move(d));
             return std::nullopt;
         }
         return document;

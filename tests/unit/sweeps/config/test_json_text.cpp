@@ -89,12 +89,21 @@ TEST_CASE("a file above 16 MiB is refused without parsing") {
     CHECK(contains(d.message, "16 MiB"));
 }
 
-TEST_CASE("a key given twice in one object is an error at its pointer") {
+TEST_CASE("a key given twice in one object is an error at its pointer and at its second occurrence") {
     const auto d = only_problem("{\"name\": \"t\", \"scene\": {\"load\": {\"x\": 1, \"x\": 2}}}");
     CHECK(d.pointer == "/scene/load/x");
     CHECK(contains(d.message, "twice"));
-    const auto in_array = only_problem("{\"a\": [1, {\"k\": 1}, {\"k\": 1, \"k\": 1}]}");
+    CHECK(d.line == 1);
+    CHECK(d.column == 42);  // the second "x"
+    const auto in_array = only_problem("{\"a\": [1, {\"k\": 1},\n {\"k\": 1, \"k\": 1}]}");
     CHECK(in_array.pointer == "/a/2/k");
+    CHECK(in_array.line == 2);
+    CHECK(in_array.column == 11);
+    // The same key in another object before it is not the repeat; an escaped key is the same key.
+    const auto escaped = only_problem("{\"k\": {\"k\": 0}, \"o\": {\"k\": 1, \"\\u006b\": 2}}");
+    CHECK(escaped.pointer == "/o/k");
+    CHECK(escaped.line == 1);
+    CHECK(escaped.column == 31);
 }
 
 TEST_CASE("empty and truncated texts are syntax errors") {

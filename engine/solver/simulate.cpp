@@ -4,6 +4,7 @@
 #include "../model/stiffness.hpp"
 #include "load_path.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -105,6 +106,37 @@ BedWorkspace& workspace_for(const BedGeometry& bed) {
     return workspace;
 }
 
+/// The paper's scheme (Eq. (6)-(8) with the tangents at the start of each increment) has no error
+/// control. The left rectangle rule's h/2 (g(1) - g(0)) that run_paper leaves in the result misses
+/// the lag of slips found at the end of an increment: with friction, under an oblique load, it is
+/// a third to two fifths of the true error (docs/model.md). So the error is estimated as an
+/// embedded pair's lower-order member's is: against a solution of much higher accuracy, here the
+/// adaptive method on the same scene at a tenth of that first estimate. The estimate is the
+/// difference plus the adaptive run's own estimate, so that it stays above the true error while
+/// the adaptive one does. A scene the adaptive method cannot finish keeps the rectangle estimate.
+void estimate_paper_error(const Scene& scene, const Plan& plan, const Assembler& assembler,
+                          Factorizations& factorizations, const LoadVectors& load, int load_node,
+                          const LoadPathState& paper_state, Result& r) {
+    if (r.status != Status::ok || !plan.incremental || !std::isfinite(r.deflection_error)) return;
+    Scene fine = scene;
+    fine.solver.method = Method::adaptive;
+    fine.solver.tolerance = std::clamp(r.deflection_error / 10.0, 1e-10, 1e-3);
+    Plan quiet = plan;
+    quiet.keep_curve = false;
+    quiet.keep_field = false;
+    Result a;
+    LoadPath path(assembler, factorizations, fine, quiet, load, load_node);
+    const LoadPathState state = path.run_adaptive(a);
+    r.factorizations += a.factorizations;
+    r.solves += a.solves;
+    if (a.status != Status::ok || !std::isfinite(a.deflection_error)) return;
+    const double reference = state.uz[load_node];
+    const double paper = paper_state.uz[load_node];
+    if (!(std::isfinite(reference) && reference != 0.0 && std::isfinite(paper))) return;
+    r.deflection_error = std::abs(paper / reference - 1.0) + a.deflection_error;
+    r.stiffness_error = std::abs(reference / paper - 1.0) + a.stiffness_error;
+}
+
 }  // namespace
 
 Result simulate(const Scene& scene) { return simulate(scene, plan_for(scene)); }
@@ -141,6 +173,8 @@ Result simulate(const Scene& scene, const Plan& plan) {
                                     ? path.run_adaptive(r)
                                     : path.run_paper(r);
     path.estimate_condition(r);
+    if (scene.solver.method == Method::paper)
+        estimate_paper_error(scene, plan, assembler, *workspace.factorizations, load, load_node, state, r);
     finish(scene, plan, topology, load_node, state, r);
     return r;
 }

@@ -2,6 +2,7 @@
 // increments grow, and the adaptive method as its tolerance shrinks, both against a tightly
 // converged adaptive reference. The observed orders are printed.
 #include "engine/geometry/locate.hpp"
+#include "engine/geometry/presets.hpp"
 #include "engine/solver/simulate.hpp"
 
 #include <doctest/doctest.h>
@@ -45,6 +46,10 @@ TEST_CASE("the paper's scheme converges at first order as the increments grow") 
         const double order = k == 0 ? std::nan("") : std::log2(errors[k - 1] / errors[k]);
         std::printf("%10d %14.10f %12.3e %12.3e %8.3f\n", n, r.stiffness_N_per_mm, errors[k],
                     r.stiffness_error, order);
+        // The estimate, against the adaptive method at a tenth of the rectangle rule's estimate,
+        // is above the true error and close to it; the rectangle rule's alone was about a third.
+        CHECK(r.stiffness_error >= errors[k]);
+        CHECK(r.stiffness_error <= 1.1 * errors[k]);
     }
     // First order overall: the error falls by about 64 over six doublings, and it falls at every
     // doubling (a late-found slip makes single steps uneven).
@@ -105,5 +110,51 @@ TEST_CASE("the adaptive error estimate bounds the true error across slip events 
             CHECK(r.stiffness_error >= error);
             CHECK(error < tol);
         }
+    }
+}
+
+TEST_CASE("the paper scheme's error estimate is above its true error and close to it") {
+    // Loads at several angles and frictions, on the specimen and on a racket head; each true error
+    // is measured against the adaptive method at tolerance 1e-11.
+    struct Case {
+        const char* name;
+        int n;  // an n x n rectangle, or 0 for the preset 16x19-100
+        double angle_deg, mu;
+        int increments;
+    };
+    const Case cases[] = {{"16x16, 15 deg, mu 0.2", 16, 15.0, 0.2, 50},
+                          {"16x16, 45 deg, mu 0.3", 16, 45.0, 0.3, 100},
+                          {"12x12, 30 deg, mu 0.1", 12, 30.0, 0.1, 40},
+                          {"20x20, 10 deg, mu 0", 20, 10.0, 0.0, 60},
+                          {"16x19-100, 30 deg, mu 0.2", 0, 30.0, 0.2, 100}};
+    std::printf("paper scheme: estimate against true error\n");
+    std::printf("%28s %12s %12s %12s\n", "scene", "error", "estimate", "rectangle");
+    for (const Case& c : cases) {
+        CAPTURE(c.name);
+        Scene s;
+        s.bed = c.n > 0 ? rectangle_bed(c.n, c.n, 12.0, 12.0, 12.0, 12.0) : find_preset("16x19-100")->bed();
+        s.friction.mu = c.mu;
+        const auto centre = named_crossing(s.bed, NamedPosition::centre);
+        REQUIRE(centre);
+        s.load = {100.0, c.angle_deg, *centre, 0.0};
+        s.solver.method = Method::adaptive;
+        s.solver.tolerance = 1e-11;
+        const Result ref = simulate(s);
+        REQUIRE(ref.status == Status::ok);
+        s.solver.method = Method::paper;
+        s.solver.increments = c.increments;
+        s.output.curve = true;
+        const Result r = simulate(s);
+        REQUIRE(r.status == Status::ok);
+        // The rectangle rule's estimate, h/2 (g(1) - g(0)) from the first and the last increments.
+        const auto& curve = r.curve;
+        REQUIRE(curve.size() == static_cast<size_t>(c.increments) + 1);
+        const double first = curve[1].deflection_mm - curve[0].deflection_mm;
+        const double last = curve.back().deflection_mm - curve[curve.size() - 2].deflection_mm;
+        const double rectangle = std::abs(0.5 * (last - first) / r.deflection_mm);
+        const double error = std::abs(r.stiffness_N_per_mm / ref.stiffness_N_per_mm - 1.0);
+        std::printf("%28s %12.3e %12.3e %12.3e\n", c.name, error, r.stiffness_error, rectangle);
+        CHECK(r.stiffness_error >= error);
+        CHECK(r.stiffness_error <= 1.1 * error);
     }
 }

@@ -32,6 +32,7 @@ Plan plan_for(const Scene& scene) {
                     scene.mains.diameter_mm + scene.crosses.diameter_mm > 0.0;
     plan.keep_field = scene.output.field;
     plan.keep_curve = scene.output.curve;
+    plan.reference_error = scene.solver.method == Method::paper && plan.incremental;
     return plan;
 }
 

@@ -173,7 +173,7 @@ Result simulate(const Scene& scene, const Plan& plan) {
                                     ? path.run_adaptive(r)
                                     : path.run_paper(r);
     path.estimate_condition(r);
-    if (scene.solver.method == Method::paper)
+    if (scene.solver.method == Method::paper && plan.reference_error)
         estimate_paper_error(scene, plan, assembler, *workspace.factorizations, load, load_node, state, r);
     finish(scene, plan, topology, load_node, state, r);
     return r;

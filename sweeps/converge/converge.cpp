@@ -33,13 +33,13 @@ struct Timing {
 /// Median wall and thread CPU time of one simulation, repeating until `min_ms` of CPU time have
 /// passed (at least 3 runs). CPU time is what the point costs; wall time also holds what other
 /// processes took from this core.
-Timing time_point(const Scene& scene, double min_ms, Result& last) {
+Timing time_point(const Scene& scene, const Plan& plan, double min_ms, Result& last) {
     std::vector<double> wall, cpu;
     double total = 0.0;
     while (wall.size() < 3 || (total < min_ms && wall.size() < 1000)) {
         const auto start = std::chrono::steady_clock::now();
         const double cpu_start = thread_cpu_ms();
-        last = simulate(scene);
+        last = simulate(scene, plan);
         cpu.push_back(thread_cpu_ms() - cpu_start);
         wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         total += cpu.back();
@@ -166,15 +166,21 @@ ConvergeStudy run_converge(const Scene& scene, const ConvergeOptions& options) {
     s.solver.method = Method::paper;
     for (int n : options.increments) {
         s.solver.increments = n;
+        // The scheme alone is timed: its error estimate, an adaptive run of the same scene, is
+        // what this study measures directly. The estimate a run reports comes from one more run.
+        Plan scheme = plan_for(s);
+        scheme.reference_error = false;
         Result r;
-        const Timing t = time_point(s, options.min_time_ms, r);
-        study.rows.push_back(row_of("paper", std::to_string(n), r, t, ref.stiffness_N_per_mm));
+        const Timing t = time_point(s, scheme, options.min_time_ms, r);
+        ConvergeRow row = row_of("paper", std::to_string(n), r, t, ref.stiffness_N_per_mm);
+        row.error_estimate = simulate(s).stiffness_error;
+        study.rows.push_back(std::move(row));
     }
     s.solver.method = Method::adaptive;
     for (double tol : options.tolerances) {
         s.solver.tolerance = tol;
         Result r;
-        const Timing t = time_point(s, options.min_time_ms, r);
+        const Timing t = time_point(s, plan_for(s), options.min_time_ms, r);
         study.rows.push_back(row_of("adaptive", format_number(tol), r, t, ref.stiffness_N_per_mm));
     }
     return study;

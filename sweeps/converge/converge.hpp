@@ -25,9 +25,9 @@ struct ConvergeRow {
     double stiffness_N_per_mm = 0.0;
     int slipped = 0;
     double error = 0.0;           ///< |k - k_ref| / k_ref
-    double error_estimate = 0.0;  ///< the point's own estimate
-    int factorizations = 0;
-    double wall_ms = 0.0;         ///< median wall time of one solve
+    double error_estimate = 0.0;  ///< the point's own estimate, as a run reports it
+    int factorizations = 0;       ///< of the method (for paper, without its error estimate's run)
+    double wall_ms = 0.0;         ///< median wall time of one solve (the same work)
     double cpu_ms = 0.0;          ///< median CPU time of one solve (the plot's axis: robust to load)
 };
 

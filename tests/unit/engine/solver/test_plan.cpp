@@ -71,3 +71,24 @@ TEST_CASE("an oblique load needs no y solve; mu = 0 needs no friction state") {
         }
     }
 }
+
+TEST_CASE("the paper method's reference error changes only its error estimate and its work") {
+    const Scene oblique = specimen(30.0, 0.2, Method::paper);
+    CHECK(plan_for(oblique).reference_error);
+    CHECK_FALSE(plan_for(specimen(0.0, 0.2, Method::paper)).reference_error);  // exact: no path
+    CHECK_FALSE(plan_for(specimen(30.0, 0.2, Method::adaptive)).reference_error);
+    Plan scheme = plan_for(oblique);
+    scheme.reference_error = false;
+    const Result with = simulate(oblique), without = simulate(oblique, scheme);
+    check_same(with, without);
+    CHECK(with.increments == without.increments);
+    CHECK(with.factorizations > without.factorizations);
+    CHECK(with.solves > without.solves);
+    // Without it the estimate is the rectangle rule's, from the first and last increments.
+    REQUIRE(without.curve.size() == 51);
+    const auto& c = without.curve;
+    const double first = c[1].deflection_mm - c[0].deflection_mm;
+    const double last = c[50].deflection_mm - c[49].deflection_mm;
+    CHECK(without.deflection_error == doctest::Approx(std::abs(0.5 * (last - first) / without.deflection_mm)).epsilon(1e-12));
+    CHECK(with.deflection_error != without.deflection_error);
+}

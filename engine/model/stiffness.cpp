@@ -77,10 +77,11 @@ double Assembler::current_length_mm(int segment, const InPlaneState& state) cons
     return s.length_mm - displacement(u, s.i) + displacement(u, s.j);
 }
 
-double Assembler::shortest_length_mm(const InPlaneState& state) const {
+double Assembler::shortest_length_mm(const InPlaneState& state, bool mains) const {
     double shortest = std::numeric_limits<double>::infinity();
     for (size_t s = 0; s < m_topology.segments.size(); ++s)
-        shortest = std::min(shortest, current_length_mm(static_cast<int>(s), state));
+        if (mains || m_topology.segments[s].kind == StringKind::cross)
+            shortest = std::min(shortest, current_length_mm(static_cast<int>(s), state));
     return shortest;
 }
 

@@ -52,7 +52,9 @@ public:
     [[nodiscard]] double current_length_mm(int segment, const InPlaneState& state) const;
 
     /// Smallest current length over all segments; a bed with a value <= 0 has collapsed.
-    [[nodiscard]] double shortest_length_mm(const InPlaneState& state) const;
+    /// Without `mains`, over the crosses' segments only: with u_y zero the mains keep their
+    /// initial lengths.
+    [[nodiscard]] double shortest_length_mm(const InPlaneState& state, bool mains = true) const;
 
     /// Eq. (1)/(6): out-of-plane springs alpha*T/Lbar on every segment.
     void assemble_z(const InPlaneState& state, SparseMatrix& k) const;

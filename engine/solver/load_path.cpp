@@ -131,7 +131,7 @@ void LoadPath::estimate_condition(Result& result) {
 }
 
 bool LoadPath::check_lengths(const InPlaneState& state, Result& result) const {
-    const double shortest = m_assembler.shortest_length_mm(state);
+    const double shortest = m_assembler.shortest_length_mm(state, m_plan.in_plane_y);
     if (shortest > 0.0) return true;
     std::ostringstream s;
     s << "a slide exceeded a segment's length (shortest current length " << shortest << " mm)";
@@ -247,7 +247,6 @@ public:
         m_base = std::move(base_slipped);
         m_nodes.clear();
         m_delta.clear();
-        m_z.clear();
         m_columns.clear();
     }
     [[nodiscard]] const std::vector<char>& base() const { return m_base; }
@@ -265,7 +264,9 @@ public:
         m_nodes.push_back(node);
         m_delta.push_back(delta);
         m_columns.push_back(column());
-        m_z.push_back(solve(Vector(m_columns.back())));
+        const auto k = static_cast<Eigen::Index>(m_nodes.size());
+        if (m_z.cols() < k) m_z.conservativeResize(m_y0.size(), std::max<Eigen::Index>(2 * m_z.cols(), 16));
+        m_z.col(k - 1) = solve(Vector(m_columns.back()));
     }
 
     [[nodiscard]] Vector rate() const {
@@ -274,14 +275,14 @@ public:
         Eigen::MatrixXd m = Eigen::MatrixXd::Identity(k, k);
         Vector rhs(k);
         for (Eigen::Index a = 0; a < k; ++a) {
-            rhs[a] = m_y0[m_nodes[static_cast<size_t>(a)]];
-            for (Eigen::Index b = 0; b < k; ++b)
-                m(a, b) += m_delta[static_cast<size_t>(b)] * m_z[static_cast<size_t>(b)][m_nodes[static_cast<size_t>(a)]];
+            const int node = m_nodes[static_cast<size_t>(a)];
+            rhs[a] = m_y0[node];
+            for (Eigen::Index b = 0; b < k; ++b) m(a, b) += m_delta[static_cast<size_t>(b)] * m_z(node, b);
         }
         const Vector t = m.partialPivLu().solve(rhs);
+        const Vector weights = Eigen::Map<const Vector>(m_delta.data(), k).cwiseProduct(t);
         Vector v = m_y0;
-        for (Eigen::Index b = 0; b < k; ++b)
-            v -= m_delta[static_cast<size_t>(b)] * t[b] * m_z[static_cast<size_t>(b)];
+        v.noalias() -= m_z.leftCols(k) * weights;  // one pass over the columns
         return v;
     }
 
@@ -298,7 +299,7 @@ private:
     std::vector<char> m_base;
     std::vector<int> m_nodes;
     std::vector<double> m_delta;
-    std::vector<Vector> m_z;
+    Eigen::MatrixXd m_z;  ///< z_b = K0^-1 L e_b in its first size() columns (kept between resets)
     std::vector<SparseVector> m_columns;
 };
 
@@ -350,7 +351,8 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
             result.message = "slip events do not settle (a crossing chatters at its slip limit)";
             return false;
         }
-        Piece piece{lambda, state.ux, state.uy, Vector::Zero(n), Vector::Zero(n)};
+        // With y at rest (loads in the x-z plane) a piece holds no y: on_piece reads it as zero.
+        Piece piece{lambda, state.ux, m_plan.in_plane_y ? state.uy : Vector(), Vector::Zero(n), Vector()};
         if (m_plan.in_plane_x) {
             if (updatable && have_base && updates.size() <= max_updates) {
                 for (const int v : flipped_x) {
@@ -387,12 +389,14 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
             const bool has_friction = m_plan.friction && m_assembler.max_friction()[v] > 0.0;
             to_x[k] = has_friction ? time_to_threshold(state.ux[v], piece.rate_x[v], slip, slipped_x[k])
                                    : std::numeric_limits<double>::infinity();
+            step = std::min(step, std::max(to_x[k], 0.0));
+            if (!m_plan.in_plane_y) continue;
             to_y[k] = has_friction ? time_to_threshold(state.uy[v], piece.rate_y[v], slip, slipped_y[k])
                                    : std::numeric_limits<double>::infinity();
-            step = std::min({step, std::max(to_x[k], 0.0), std::max(to_y[k], 0.0)});
+            step = std::min(step, std::max(to_y[k], 0.0));
         }
         state.ux += step * piece.rate_x;
-        state.uy += step * piece.rate_y;
+        if (m_plan.in_plane_y) state.uy += step * piece.rate_y;
         pieces.push_back(std::move(piece));
         if (!check_lengths(state, result)) return false;
         ++result.increments;
@@ -412,16 +416,20 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
             }
         };
         flip(to_x, slipped_x, state.ux, &flipped_x);
-        flip(to_y, slipped_y, state.uy, nullptr);
+        if (m_plan.in_plane_y) flip(to_y, slipped_y, state.uy, nullptr);
     }
+}
+
+InPlaneState LoadPath::on_piece(const Piece& p, double lambda) const {
+    const double t = lambda - p.lambda0;
+    if (p.rate_y.size() == 0) return {p.ux0 + t * p.rate_x, Vector::Zero(p.ux0.size())};
+    return {p.ux0 + t * p.rate_x, p.uy0 + t * p.rate_y};
 }
 
 InPlaneState LoadPath::in_plane_at(const std::vector<Piece>& pieces, double lambda) const {
     auto it = std::upper_bound(pieces.begin(), pieces.end(), lambda,
                                [](double l, const Piece& p) { return l < p.lambda0; });
-    const Piece& p = *std::prev(it);
-    const double t = lambda - p.lambda0;
-    return {p.ux0 + t * p.rate_x, p.uy0 + t * p.rate_y};
+    return on_piece(*std::prev(it), lambda);
 }
 
 LoadPathState LoadPath::run_adaptive(Result& result) {
@@ -458,19 +466,18 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
         std::optional<InPlaneState> jump_weights;
     };
     const size_t last = pieces.size() - 1;  // event j, 1 <= j <= last, starts piece j
+    const Vector zero_y = Vector::Zero(state.uz.size());  // the y rate of a piece that holds none
     SparseMatrix rate_matrix;
     auto rate_along = [&](size_t piece, const InPlaneState& at, const Vector& g) -> Vector {
         const Piece& p = pieces[piece];
-        m_assembler.assemble_z_rate(at, {p.rate_x, p.rate_y}, rate_matrix);
+        m_assembler.assemble_z_rate(at, {p.rate_x, p.rate_y.size() ? p.rate_y : zero_y}, rate_matrix);
         ++result.solves;
         return -m_cholesky.solve(rate_matrix * g);
     };
     // g at `lambda` on piece `left`, and g' along it and along piece `right` (the next one when
     // lambda is an event, else the same).
     auto sample = [&](size_t left, size_t right, double lambda, Sample& out) {
-        const Piece& p = pieces[left];
-        const double t = lambda - p.lambda0;
-        const InPlaneState at{p.ux0 + t * p.rate_x, p.uy0 + t * p.rate_y};
+        const InPlaneState at = on_piece(pieces[left], lambda);
         out.lambda = lambda;
         if (!factorize_z(at, result)) return false;
         out.g = solve_z(m_load.fz, result);
@@ -485,10 +492,8 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
     Vector unit_load = Vector::Zero(m_load.fz.size());
     unit_load[m_load_node] = 1.0;
     auto keep_jump_weights = [&](size_t piece, Sample& at) {
-        const Piece& p = pieces[piece];
-        const double t = at.lambda - p.lambda0;
         ++result.solves;
-        at.jump_weights = m_assembler.z_rate_gradient({p.ux0 + t * p.rate_x, p.uy0 + t * p.rate_y},
+        at.jump_weights = m_assembler.z_rate_gradient(on_piece(pieces[piece], at.lambda),
                                                       m_cholesky.solve(unit_load), at.g);
     };
     auto along = [&](const InPlaneState& weights, size_t piece) {

@@ -73,6 +73,7 @@ private:
     LoadPathState zero_state() const;
 
     /// A straight piece of the in-plane path: u(lambda) = start + (lambda - lambda0) * rate.
+    /// With y at rest (a plan without the y system) uy0 and rate_y are empty.
     struct Piece {
         double lambda0;
         Vector ux0, uy0, rate_x, rate_y;
@@ -81,6 +82,8 @@ private:
     /// is piecewise linear; each event is located where a crossing's slide reaches slip_mm.
     bool trace_in_plane(std::vector<Piece>& pieces, Result& result);
     InPlaneState in_plane_at(const std::vector<Piece>& pieces, double lambda) const;
+    /// The state at lambda along piece p (u_y zero when the piece holds no y).
+    InPlaneState on_piece(const Piece& p, double lambda) const;
 
     const Assembler& m_assembler;
     const Scene& m_scene;

@@ -59,6 +59,11 @@ TEST_CASE("Eq. (1): z stiffness alpha*T/Lbar with Lbar updated by the in-plane s
     CHECK(entry(k, n11, n21) == doctest::Approx(-0.6 * 180.0 / 9.5));
     CHECK(entry(k, n11, n11) == doctest::Approx(0.6 * (180.0 / 7 + 180.0 / 9.5 + 250.0 / 8 + 250.0 / 14)));
     CHECK(a.shortest_length_mm(st) == doctest::Approx(5.5));  // right grommet segment of cross 1: 6 - 0.5
+    // Node (1,1) up by 10 mm: main 1's segment above it is 14 - 10 = 4 long; over the crosses
+    // alone the shortest is still 5.5.
+    st.uy[n11] = 10.0;
+    CHECK(a.shortest_length_mm(st) == doctest::Approx(4.0));
+    CHECK(a.shortest_length_mm(st, false) == doctest::Approx(5.5));
 }
 
 TEST_CASE("Eq. (3) and (8): x system, lateral springs of mains plus non-symmetric friction of crosses") {

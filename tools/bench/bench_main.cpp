@@ -91,22 +91,32 @@ void time_la_unit(benchmark::State& state, const Scene& scene) {
     state.counters["crossings"] = unit.crossings();
 }
 
-void time_point(benchmark::State& state, const Scene& scene) {
+void time_plan(benchmark::State& state, const Scene& scene, const Plan& plan) {
     // The first point on a bed builds the thread's workspace (topology, pattern, analysis); a
     // sweep pays that once per bed and thread, so it stays outside the timed loop.
-    const Result warm = simulate(scene);
+    const Result warm = simulate(scene, plan);
     if (warm.status != Status::ok) {
         state.SkipWithError((std::string(to_string(warm.status)) + ": " + warm.message).c_str());
         return;
     }
     for (auto _ : state) {
-        Result r = simulate(scene);
+        Result r = simulate(scene, plan);
         benchmark::DoNotOptimize(r.stiffness_N_per_mm);
     }
     state.counters["crossings"] = warm.crossings;
     state.counters["factorizations"] = warm.factorizations;
     state.counters["solves"] = warm.solves;
     state.counters["increments"] = warm.increments;
+}
+
+/// A point as a sweep runs it: the stages plan_for chooses.
+void time_point(benchmark::State& state, const Scene& scene) { time_plan(state, scene, plan_for(scene)); }
+
+/// The paper's scheme alone, without the adaptive run its error estimate comes from.
+void time_scheme(benchmark::State& state, const Scene& scene) {
+    Plan plan = plan_for(scene);
+    plan.reference_error = false;
+    time_plan(state, scene, plan);
 }
 
 std::string square_name(const char* kind, int n) { return format("%s/square-%dx%d", kind, n, n); }
@@ -121,6 +131,7 @@ void register_benchmarks(double s2_tolerance, double square_tolerance) {
     add("point/S1", time_point, scene_s1());
     add("point/S2", time_point, scene_s2(s2_tolerance));
     add("point/S3", time_point, scene_s3());
+    add("scheme/S3", time_scheme, scene_s3());
     for (const int n : square_sizes) {
         add(square_name("la", n), time_la_unit, square_scene(n, false, s2_tolerance));
         add(square_name("normal", n), time_point, square_scene(n, false, s2_tolerance));
@@ -170,6 +181,7 @@ SummaryTable summarise(const CollectingReporter& timings, const ToleranceChoice&
     table.add("S2 reference: |k(1e-10) - k(1e-9)| / k", format("%.2e", s2.reference_spread));
     const auto [s3_la, s3_text] = in_la("point/S3");
     table.add("S3 S2 with paper, 100 increments", s3_text);
+    table.add("S3 the scheme alone (no error estimate)", in_la("scheme/S3").second);
     table.add("S3 stiffness error vs the same reference", format("%.2e", s2.paper_error));
     table.add("S3 / S2 time", format("%.2f", s3_la / s2_la));
 

@@ -113,26 +113,31 @@ BedWorkspace& workspace_for(const BedGeometry& bed) {
 /// embedded pair's lower-order member's is: against a solution of much higher accuracy, here the
 /// adaptive method on the same scene at a tenth of that first estimate. The estimate is the
 /// difference plus the adaptive run's own estimate, so that it stays above the true error while
-/// the adaptive one does. A scene the adaptive method cannot finish keeps the rectangle estimate.
+/// the adaptive one does. A scene the adaptive method cannot finish, or finishes with a residual
+/// or condition it flags, keeps the rectangle estimate. The run reuses the bed's factorizations:
+/// call it once the paper run's condition has been estimated.
 void estimate_paper_error(const Scene& scene, const Plan& plan, const Assembler& assembler,
                           Factorizations& factorizations, const LoadVectors& load, int load_node,
                           const LoadPathState& paper_state, Result& r) {
     if (r.status != Status::ok || !plan.incremental || !std::isfinite(r.deflection_error)) return;
     Scene fine = scene;
     fine.solver.method = Method::adaptive;
-    fine.solver.tolerance = std::clamp(r.deflection_error / 10.0, 1e-10, 1e-3);
+    // The floor keeps a rectangle estimate that is near zero by accident (g(1) ~ g(0)) from
+    // asking for a reference far more accurate than any paper run can be measured against.
+    fine.solver.tolerance = std::clamp(r.deflection_error / 10.0, 1e-8, 1e-3);
     Plan quiet = plan;
     quiet.keep_curve = false;
     quiet.keep_field = false;
     Result a;
     LoadPath path(assembler, factorizations, fine, quiet, load, load_node);
     const LoadPathState state = path.run_adaptive(a);
+    path.estimate_condition(a);
     r.factorizations += a.factorizations;
     r.solves += a.solves;
     if (a.status != Status::ok || !std::isfinite(a.deflection_error)) return;
     const double reference = state.uz[load_node];
     const double paper = paper_state.uz[load_node];
-    if (!(std::isfinite(reference) && reference != 0.0 && std::isfinite(paper))) return;
+    if (!(std::isfinite(reference) && reference != 0.0 && std::isfinite(paper) && paper != 0.0)) return;
     r.deflection_error = std::abs(paper / reference - 1.0) + a.deflection_error;
     r.stiffness_error = std::abs(reference / paper - 1.0) + a.stiffness_error;
 }
@@ -172,10 +177,10 @@ Result simulate(const Scene& scene, const Plan& plan) {
     const LoadPathState state = scene.solver.method == Method::adaptive && plan.incremental
                                     ? path.run_adaptive(r)
                                     : path.run_paper(r);
-    path.estimate_condition(r);
+    path.estimate_condition(r);  // before anything else factorizes on this bed
+    finish(scene, plan, topology, load_node, state, r);
     if (scene.solver.method == Method::paper && plan.reference_error)
         estimate_paper_error(scene, plan, assembler, *workspace.factorizations, load, load_node, state, r);
-    finish(scene, plan, topology, load_node, state, r);
     return r;
 }
 

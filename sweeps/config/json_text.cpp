@@ -253,7 +253,9 @@ std::size_t locate_repeated_key(std::string_view text, std::string_view pointer)
 TextPosition position_of(std::string_view text, std::size_t offset) {
     TextPosition p;
     if (offset > text.size()) offset = text.size();
-    for (std::size_t k = 0; k < offset; ++k) {
+    // A byte-order mark is not a character an editor shows: columns count from after it.
+    const std::size_t start = text.substr(0, 3) == "\xEF\xBB\xBF" ? std::min<std::size_t>(3, offset) : 0;
+    for (std::size_t k = start; k < offset; ++k) {
         const auto b = static_cast<unsigned char>(text[k]);
         if (b == '\n') {
             ++p.line;

@@ -18,7 +18,8 @@ namespace stringbed::sweeps {
 inline constexpr std::size_t max_text_bytes = 16u << 20;  ///< 16 MiB
 inline constexpr int max_depth = 64;                       ///< nested arrays and objects
 
-/// 1-based line and column (in characters, not bytes) of byte `offset` of `text`.
+/// 1-based line and column (in characters, not bytes) of byte `offset` of `text`; a leading
+/// byte-order mark takes no column.
 struct TextPosition {
     int line = 1;
     int column = 1;

@@ -104,6 +104,11 @@ TEST_CASE("a key given twice in one object is an error at its pointer and at its
     CHECK(escaped.pointer == "/o/k");
     CHECK(escaped.line == 1);
     CHECK(escaped.column == 31);
+    // A byte-order mark before the document takes no column.
+    const auto bom = only_problem("\xEF\xBB\xBF{\"x\": 1, \"x\": 2}");
+    CHECK(bom.pointer == "/x");
+    CHECK(bom.line == 1);
+    CHECK(bom.column == 10);
 }
 
 TEST_CASE("empty and truncated texts are syntax errors") {

@@ -53,6 +53,9 @@ std::size_t utf8_sequence_length(std::string_view text, std::size_t p) {
     return n;
 }
 
+/// Bytes of the UTF-8 byte-order mark at the start of `text` (3), or 0 when it has none.
+std::size_t bom_length(std::string_view text) { return text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0; }
+
 bool is_word_char(char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
 }
@@ -221,7 +224,7 @@ std::vector<std::string> pointer_tokens(std::string_view pointer) {
 
 /// Offset of the value at `tokens` (as far as the text goes), from the document's start.
 std::size_t locate_tokens(const Scanner& scanner, std::string_view text, const std::vector<std::string>& tokens) {
-    std::size_t p = scanner.skip_space(text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0);
+    std::size_t p = scanner.skip_space(bom_length(text));
     for (const auto& token : tokens) {
         const std::size_t next = scanner.child(p, token);
         if (next == std::string_view::npos) break;
@@ -230,13 +233,6 @@ std::size_t locate_tokens(const Scanner& scanner, std::string_view text, const s
     return p;
 }
 
-}  // namespace
-
-std::size_t locate(std::string_view text, std::string_view pointer) {
-    return locate_tokens(Scanner(text), text, pointer_tokens(pointer));
-}
-
-namespace {
 /// Offset of the second occurrence of the last key of `pointer` in its object (the text is
 /// well-formed JSON and has that key twice there).
 std::size_t locate_repeated_key(std::string_view text, std::string_view pointer) {
@@ -248,14 +244,18 @@ std::size_t locate_repeated_key(std::string_view text, std::string_view pointer)
     const std::size_t second = scanner.child(locate_tokens(scanner, text, tokens), key, 1, true);
     return second == std::string_view::npos ? locate(text, pointer) : second;
 }
+
 }  // namespace
+
+std::size_t locate(std::string_view text, std::string_view pointer) {
+    return locate_tokens(Scanner(text), text, pointer_tokens(pointer));
+}
 
 TextPosition position_of(std::string_view text, std::size_t offset) {
     TextPosition p;
     if (offset > text.size()) offset = text.size();
     // A byte-order mark is not a character an editor shows: columns count from after it.
-    const std::size_t start = text.substr(0, 3) == "\xEF\xBB\xBF" ? std::min<std::size_t>(3, offset) : 0;
-    for (std::size_t k = start; k < offset; ++k) {
+    for (std::size_t k = std::min(bom_length(text), offset); k < offset; ++k) {
         const auto b = static_cast<unsigned char>(text[k]);
         if (b == '\n') {
             ++p.line;

@@ -339,7 +339,6 @@ void index_header(Header& header, const std::vector<std::string>& names)
 
 }  // namespace
 
-
 struct TableBuilder::State {
     State(const std::vector<TableSpec>& tables, const std::vector<std::string>& names, std::string file)
         : header(make_header(names, std::move(file))), summary(header)

@@ -9,6 +9,7 @@ add_library(stringbed_engine
   model/stiffness.cpp
   solver/plan.cpp
   solver/mmatrix_lu.cpp
+  solver/ordered_ldlt.cpp
   solver/load_path.cpp
   solver/simulate.cpp)
 target_include_directories(stringbed_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -55,20 +55,24 @@ Assembler::Assembler(const StiffnessPattern& pattern, const Scene& scene)
       m_alpha(scene.alpha),
       m_main_tension_N(scene.mains.tension_N),
       m_cross_tension_N(scene.crosses.tension_N),
-      m_law(scene.friction) {
+      m_law(scene.friction),
+      m_diameter_mm(0.5 * (scene.mains.diameter_mm + scene.crosses.diameter_mm)) {}
+
+const Vector& Assembler::max_friction() const {
     const Topology& topology = m_topology;
     const int n = topology.node_count();
+    if (m_max_friction.size() == n) return m_max_friction;
     // Eq. (5) with the mean diameter of the two strings that cross, then Eq. (4).
-    const double diameter_mm = 0.5 * (scene.mains.diameter_mm + scene.crosses.diameter_mm);
     m_max_friction.resize(n);
     auto length = [&topology](int s) { return topology.segments[static_cast<size_t>(s)].length_mm; };
     for (int v = 0; v < n; ++v) {
         const auto k = static_cast<size_t>(v);
-        const double f_n = normal_force_N(diameter_mm, m_cross_tension_N, length(topology.cross_left[k]),
+        const double f_n = normal_force_N(m_diameter_mm, m_cross_tension_N, length(topology.cross_left[k]),
                                           length(topology.cross_right[k]), m_main_tension_N,
                                           length(topology.main_below[k]), length(topology.main_above[k]));
         m_max_friction[v] = max_friction_N(m_law.mu, f_n);
     }
+    return m_max_friction;
 }
 
 double Assembler::current_length_mm(int segment, const InPlaneState& state) const {
@@ -161,13 +165,14 @@ void Assembler::assemble_in_plane(const InPlaneState& state, StringKind lateral,
     double* values = cleared(k);
     // The slide of each node along the strings that carry friction in this direction.
     const Vector& slide = lateral == StringKind::main ? state.ux : state.uy;
+    const Vector& limit = max_friction();
     Vector& tangent = m_tangent;
-    tangent.resize(m_max_friction.size());
+    tangent.resize(limit.size());
     for (Eigen::Index v = 0; v < tangent.size(); ++v) {
         // Eq. (9)
-        tangent[v] = slipped ? m_max_friction[v] / ((*slipped)[static_cast<size_t>(v)] ? m_law.post_slip_mm
-                                                                                      : m_law.slip_mm)
-                             : friction_tangent_N_per_mm(m_law, m_max_friction[v], slide[v]);
+        tangent[v] = slipped ? limit[v] / ((*slipped)[static_cast<size_t>(v)] ? m_law.post_slip_mm
+                                                                              : m_law.slip_mm)
+                             : friction_tangent_N_per_mm(m_law, limit[v], slide[v]);
     }
     for (size_t s = 0; s < m_topology.segments.size(); ++s) {
         const Segment& seg = m_topology.segments[s];

@@ -79,8 +79,10 @@ public:
     void assemble_y(const InPlaneState& state, SparseMatrix& k,
                     const std::vector<char>* slipped = nullptr) const;
 
-    /// Eq. (4)/(5): maximum friction force of each node, N.
-    [[nodiscard]] const Vector& max_friction() const { return m_max_friction; }
+    /// Eq. (4)/(5): maximum friction force of each node, N. Computed on first use: a point that
+    /// never leaves the z system does not need it. An Assembler serves one simulation (one
+    /// thread): this and the assembly methods share scratch state.
+    [[nodiscard]] const Vector& max_friction() const;
 
     [[nodiscard]] const Topology& topology() const { return m_topology; }
 
@@ -102,7 +104,8 @@ private:
     double m_main_tension_N;
     double m_cross_tension_N;
     FrictionLaw m_law;
-    Vector m_max_friction;
+    double m_diameter_mm;               ///< Eq. (5): the mean of the two strings' diameters
+    mutable Vector m_max_friction;      ///< empty until max_friction() is first called
     mutable Vector m_tangent;  ///< scratch for Eq. (9) tangents
 };
 

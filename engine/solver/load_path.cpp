@@ -26,10 +26,7 @@ void note_condition(double condition, Result& result) { keep_largest(result.cond
 }  // namespace
 
 void Factorizations::prepare(const SparseMatrix& pattern, bool in_plane) {
-    if (!cholesky_analyzed) {
-        cholesky.analyzePattern(pattern);
-        cholesky_analyzed = true;
-    }
+    if (!cholesky.analyzed()) cholesky.analyze(pattern);
     if (in_plane && !lu.analyzed()) lu.analyze(pattern);
 }
 
@@ -40,6 +37,9 @@ LoadPath::LoadPath(const Assembler& assembler, Factorizations& factorizations, c
       m_plan(plan),
       m_load(load),
       m_load_node(load_node),
+      m_kz(factorizations.kz),
+      m_kxy(factorizations.kxy),
+      m_kz_rate(factorizations.kz_rate),
       m_cholesky(factorizations.cholesky),
       m_lu(factorizations.lu) {
     factorizations.prepare(assembler.pattern(), plan.in_plane_x || plan.in_plane_y);
@@ -54,8 +54,8 @@ bool LoadPath::factorize_z(const InPlaneState& state, Result& result) {
     m_assembler.assemble_z(state, m_kz);
     m_cholesky.factorize(m_kz);
     ++result.factorizations;
-    m_have_z = m_cholesky.info() == Eigen::Success;
-    if (m_cholesky.info() == Eigen::Success && (m_cholesky.vectorD().array() > 0.0).all()) return true;
+    m_have_z = m_cholesky.succeeded();
+    if (m_cholesky.positive_definite()) return true;
     result.status = Status::singular;
     result.message = "the out-of-plane stiffness is not positive definite";
     return false;
@@ -332,8 +332,9 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
     SlipUpdates updates;
     bool have_base = false;
     std::vector<int> flipped_x;  // the crossings whose x state flipped at the last event
+    const Vector& limit = m_assembler.max_friction();
     auto tangent = [&](int v, bool slipped) {
-        return m_assembler.max_friction()[v] / (slipped ? law.post_slip_mm : law.slip_mm);
+        return limit[v] / (slipped ? law.post_slip_mm : law.slip_mm);
     };
     auto refactorize_x = [&]() {
         if (!factorize_in_plane(state, true, result, &slipped_x)) return false;
@@ -386,7 +387,7 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
             const auto k = static_cast<size_t>(v);
             // A crossing without friction (mu = 0 or D = 0) has no event: its tangent is zero
             // on both sides of slip_mm.
-            const bool has_friction = m_plan.friction && m_assembler.max_friction()[v] > 0.0;
+            const bool has_friction = m_plan.friction && limit[v] > 0.0;
             to_x[k] = has_friction ? time_to_threshold(state.ux[v], piece.rate_x[v], slip, slipped_x[k])
                                    : std::numeric_limits<double>::infinity();
             step = std::min(step, std::max(to_x[k], 0.0));
@@ -467,7 +468,7 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
     };
     const size_t last = pieces.size() - 1;  // event j, 1 <= j <= last, starts piece j
     const Vector zero_y = Vector::Zero(state.uz.size());  // the y rate of a piece that holds none
-    SparseMatrix rate_matrix;
+    SparseMatrix& rate_matrix = m_kz_rate;
     auto rate_along = [&](size_t piece, const InPlaneState& at, const Vector& g) -> Vector {
         const Piece& p = pieces[piece];
         m_assembler.assemble_z_rate(at, {p.rate_x, p.rate_y.size() ? p.rate_y : zero_y}, rate_matrix);

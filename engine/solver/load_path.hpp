@@ -5,11 +5,11 @@
 
 #include "../model/stiffness.hpp"
 #include "mmatrix_lu.hpp"
+#include "ordered_ldlt.hpp"
 #include "plan.hpp"
 #include "result.hpp"
 
 #include <Eigen/Dense>
-#include <Eigen/SparseCholesky>
 
 #include <limits>
 
@@ -27,11 +27,13 @@ struct LoadPathState {
 };
 
 /// Factorizations whose symbolic analysis depends on the bed's pattern alone, so that one
-/// analysis serves every simulation on that bed.
+/// analysis serves every simulation on that bed, and the matrices they factorize, which have that
+/// pattern too: a simulation reuses their storage.
 struct Factorizations {
-    Eigen::SimplicialLDLT<SparseMatrix> cholesky;  ///< the z system (symmetric positive definite)
+    OrderedLdlt cholesky;  ///< the z system (symmetric positive definite)
     MMatrixLu lu;  ///< the x or y system: M-matrices, no pivoting needed
-    bool cholesky_analyzed = false;
+    SparseMatrix kz, kxy;  ///< the matrices last factorized
+    SparseMatrix kz_rate;  ///< dK_z/dlambda along a piece of the in-plane path (run_adaptive)
 
     /// Analyses what the plan needs and has not been analysed yet.
     void prepare(const SparseMatrix& pattern, bool in_plane);
@@ -90,8 +92,8 @@ private:
     Plan m_plan;
     LoadVectors m_load;
     int m_load_node;
-    SparseMatrix m_kz, m_kxy;  ///< the matrices last factorized
-    Eigen::SimplicialLDLT<SparseMatrix>& m_cholesky;
+    SparseMatrix &m_kz, &m_kxy, &m_kz_rate;  ///< the workspace's matrices
+    OrderedLdlt& m_cholesky;
     MMatrixLu& m_lu;
     bool m_have_z = false, m_have_in_plane = false;
     double m_z_condition = std::numeric_limits<double>::quiet_NaN();  ///< kept by keep_z_condition

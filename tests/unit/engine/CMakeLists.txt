@@ -5,7 +5,7 @@ stringbed_add_tests(engine_unit_tests
   solver/test_symmetry.cpp
   solver/test_plan.cpp
   solver/test_condition.cpp
-  solver/test_mmatrix_lu.cpp
+  solver/test_factorizations.cpp
   solver/test_in_plane_equilibrium.cpp)
 target_link_libraries(engine_unit_tests PRIVATE stringbed_engine)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/geometry/CMakeLists.txt)

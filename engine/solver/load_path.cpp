@@ -590,18 +590,22 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
             // Either half that still holds events is judged by kink_bound with mid's weights.
             if (split > iv.first_event || split + 1 < iv.end_event) keep_jump_weights(split, mid);
         }
-        const Vector halves = hermite(iv.a, mid) + hermite(mid, iv.b);
+        const Vector left_half = hermite(iv.a, mid);
+        const Vector halves = left_half + hermite(mid, iv.b);
         const Vector correction = one_piece ? Vector((halves - whole) / 15.0) : Vector::Zero(whole.size());
         const double err = std::abs(one_piece ? correction[m_load_node] : (halves - whole)[m_load_node]);
         // Halves that still hold events are not accepted on that comparison, which says little of
         // their own error; each is tested again on its own.
         const bool smooth_halves = one_piece || (split == iv.first_event && split + 1 == iv.end_event);
         if ((err <= tol * scale * h && smooth_halves) || (one_piece && iv.depth >= 30)) {
+            // The curve at mid takes the left half's rule alone (the extrapolation is the whole
+            // interval's).
+            state.uz = uz + left_half;
+            record(mid.lambda, state, result);
             uz += halves + correction;
             error += err;
             state.uz = uz;
             result.increments += 2;
-            record(mid.lambda, state, result);
             record(iv.b.lambda, state, result);
             continue;
         }

@@ -158,3 +158,34 @@ TEST_CASE("the paper scheme's error estimate is above its true error and close t
         CHECK(r.stiffness_error <= 1.1 * error);
     }
 }
+
+TEST_CASE("each point of the adaptive force-deflection curve is the deflection under that force") {
+    // The load is proportional, so the state at load fraction t of the path under F is the end
+    // state of the path under t F: every curve row can be checked by a run of its own.
+    const double cases[][2] = {{0.0, 10.0}, {0.2, 30.0}};  // mu, angle (degrees)
+    for (const auto& [mu, angle] : cases) {
+        CAPTURE(mu);
+        Scene s = specimen_30(Method::adaptive);
+        s.friction.mu = mu;
+        s.load.angle_deg = angle;
+        s.solver.tolerance = 1e-9;
+        s.output.curve = true;
+        const Result r = simulate(s);
+        CAPTURE(r.message);
+        REQUIRE(r.status == Status::ok);
+        REQUIRE(r.curve.size() >= 3);
+        CHECK(r.curve.front().force_N == 0.0);
+        CHECK(r.curve.front().deflection_mm == 0.0);
+        CHECK(r.curve.back().deflection_mm == r.deflection_mm);
+        for (size_t k = 1; k < r.curve.size(); ++k) {
+            CAPTURE(k);
+            CHECK(r.curve[k].force_N > r.curve[k - 1].force_N);
+            Scene part = s;
+            part.load.force_N = r.curve[k].force_N;
+            part.output.curve = false;
+            const Result end = simulate(part);
+            REQUIRE(end.status == Status::ok);
+            CHECK(std::abs(r.curve[k].deflection_mm / end.deflection_mm - 1.0) <= 1e-7);
+        }
+    }
+}

@@ -113,8 +113,10 @@ BedWorkspace& workspace_for(const BedGeometry& bed) {
 /// embedded pair's lower-order member's is: against a solution of much higher accuracy, here the
 /// adaptive method on the same scene at a tenth of that first estimate. The estimate is the
 /// difference plus the adaptive run's own estimate, so that it stays above the true error while
-/// the adaptive one does. A scene the adaptive method cannot finish, or finishes with a residual
-/// or condition it flags, keeps the rectangle estimate. The run reuses the bed's factorizations:
+/// the adaptive one does. A scene whose exact trace collapses a segment before full load fails
+/// with collapsed_segment, as the adaptive method would; one the adaptive method cannot finish
+/// otherwise, or finishes with a residual or condition it flags, keeps the rectangle estimate
+/// (which is then too small as often as not: docs/model.md). The run reuses the bed's factorizations:
 /// call it once the paper run's condition has been estimated.
 void estimate_paper_error(const Scene& scene, const Plan& plan, const Assembler& assembler,
                           Factorizations& factorizations, const LoadVectors& load, int load_node,
@@ -134,6 +136,16 @@ void estimate_paper_error(const Scene& scene, const Plan& plan, const Assembler&
     path.estimate_condition(a);
     r.factorizations += a.factorizations;
     r.solves += a.solves;
+    if (a.status == Status::collapsed_segment) {
+        // The exact trace finds a slide that exceeds a segment before full load: the model has no
+        // state there, and the paper scheme reached full load only because its slides lag.
+        r.status = Status::collapsed_segment;
+        r.message = a.message + ", before full load (found by the adaptive run behind the error "
+                                "estimate; the paper scheme's slides lag and miss it)";
+        r.stiffness_N_per_mm = Result::nan;  // as finish leaves a point that did not reach full load
+        r.deflection_mm = Result::nan;
+        return;
+    }
     if (a.status != Status::ok || !std::isfinite(a.deflection_error)) return;
     const double reference = state.uz[load_node];
     const double paper = paper_state.uz[load_node];

@@ -92,3 +92,22 @@ TEST_CASE("the paper method's reference error changes only its error estimate an
     CHECK(without.deflection_error == doctest::Approx(std::abs(0.5 * (last - first) / without.deflection_mm)).epsilon(1e-12));
     CHECK(with.deflection_error != without.deflection_error);
 }
+
+TEST_CASE("a paper point whose exact path collapses a segment fails, though its own scheme gets through") {
+    // At 45 degrees the 16x16 specimen's slides exceed a segment before 100 N; forward Euler's
+    // slides lag the exact ones and reach full load.
+    Scene s = specimen(45.0, 0.2, Method::adaptive);
+    s.solver.increments = 100;
+    const Result exact = simulate(s);
+    REQUIRE(exact.status == Status::collapsed_segment);
+    s.solver.method = Method::paper;
+    Plan scheme = plan_for(s);
+    REQUIRE(scheme.reference_error);
+    scheme.reference_error = false;
+    CHECK(simulate(s, scheme).status == Status::ok);
+    const Result r = simulate(s);
+    CHECK(r.status == Status::collapsed_segment);
+    CHECK(r.message.find("before full load") != std::string::npos);
+    CHECK(std::isnan(r.stiffness_N_per_mm));
+    CHECK(std::isnan(r.deflection_mm));
+}

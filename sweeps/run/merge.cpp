@@ -8,6 +8,7 @@
 #include "row.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -128,9 +129,42 @@ std::vector<ShardDir> find_shards(const fs::path& dir)
     return found;
 }
 
+/// The merge's output files, written as partial files and published together once every check
+/// has passed; removed if one fails.
+class Staged {
+public:
+    Staged() = default;
+    Staged(const Staged&) = delete;
+    Staged& operator=(const Staged&) = delete;
+    ~Staged()
+    {
+        if (!m_published) {
+            for (PartialFile& file : m_files) {
+                file.discard();
+            }
+        }
+    }
+    PartialFile& add(PartialFile file) { return m_files.emplace_back(std::move(file)); }
+    /// Syncs every file, then renames them in the order they were added.
+    void publish()
+    {
+        for (PartialFile& file : m_files) {
+            file.sync();
+        }
+        for (PartialFile& file : m_files) {
+            file.publish();
+        }
+        m_published = true;
+    }
+
+private:
+    std::deque<PartialFile> m_files;  // stable references as files are added
+    bool m_published = false;
+};
+
 /// field.csv or curve.csv: each point's rows come from the shard that owns the point.
 void merge_rows(const fs::path& dir, const std::vector<ShardDir>& shards, const char* name,
-                const std::vector<std::string>& header, std::size_t total)
+                const std::vector<std::string>& header, std::size_t total, Staged& staged)
 {
     const bool any = std::any_of(shards.begin(), shards.end(),
                                  [&](const ShardDir& s) { return fs::exists(s.path / name); });
@@ -142,7 +176,7 @@ void merge_rows(const fs::path& dir, const std::vector<ShardDir>& shards, const 
         readers.push_back(fs::exists(s.path / name) ? std::make_unique<ShardReader>(s.path / name, header)
                                                     : nullptr);
     }
-    PartialFile out = PartialFile::create(dir, name);
+    PartialFile& out = staged.add(PartialFile::create(dir, name));
     out.append(csv_row(header));
     const std::size_t n = shards.size();
     for (std::size_t point = 0; point < total; ++point) {
@@ -170,7 +204,6 @@ void merge_rows(const fs::path& dir, const std::vector<ShardDir>& shards, const 
                              ": rows beyond the sweep's points");
         }
     }
-    out.commit();
 }
 
 }  // namespace
@@ -220,14 +253,15 @@ MergeSummary merge_shards(const fs::path& dir)
     summary.shards = n;
     create_output_directory(dir);
 
-    merge_rows(dir, shards, "field.csv", header_of(field_columns), total);
-    merge_rows(dir, shards, "curve.csv", header_of(curve_columns), total);
+    Staged staged;
+    merge_rows(dir, shards, "field.csv", header_of(field_columns), total, staged);
+    merge_rows(dir, shards, "curve.csv", header_of(curve_columns), total, staged);
 
     std::vector<std::unique_ptr<ShardReader>> readers;
     for (const ShardDir& s : shards) {
         readers.push_back(std::make_unique<ShardReader>(s.path / "points.csv", header));
     }
-    PartialFile out = PartialFile::create(dir, "points.csv");
+    PartialFile& out = staged.add(PartialFile::create(dir, "points.csv"));
     out.append(csv_row(header));
     for (std::size_t point = 0; point < total; ++point) {
         ShardReader& reader = *readers[point % n];
@@ -260,7 +294,6 @@ MergeSummary merge_shards(const fs::path& dir)
                              ": rows beyond the sweep's points");
         }
     }
-    out.commit();
 
     Manifest manifest = manifest_for(config);
     manifest.started_utc = first.started_utc;
@@ -276,7 +309,9 @@ MergeSummary merge_shards(const fs::path& dir)
     manifest.failures = summary.failures;
     manifest.merged_shards = n;
     manifest.plans = summary.plans;
-    write_file_aside(dir, "manifest.json", manifest_text(manifest));
+    PartialFile& manifest_file = staged.add(PartialFile::create(dir, "manifest.json"));
+    manifest_file.append(manifest_text(manifest));
+    staged.publish();  // the manifest last
 
     summary.config = std::move(config);
     return summary;

@@ -120,7 +120,7 @@ void PartialFile::close_quietly() noexcept
 
 void PartialFile::append(std::string_view data) { write_all(m_fd, data, m_partial); }
 
-void PartialFile::commit()
+void PartialFile::sync()
 {
     if (::fsync(m_fd) != 0) {
         fail(m_partial, "sync", errno);
@@ -129,6 +129,10 @@ void PartialFile::commit()
     if (::close(fd) != 0) {
         fail(m_partial, "close", errno);
     }
+}
+
+void PartialFile::publish()
+{
     std::error_code error;
     std::filesystem::rename(m_partial, m_final, error);
     if (error) {
@@ -137,11 +141,32 @@ void PartialFile::commit()
     }
 }
 
+void PartialFile::commit()
+{
+    sync();
+    publish();
+}
+
+void PartialFile::discard() noexcept
+{
+    close_quietly();
+    if (!m_partial.empty()) {
+        std::error_code ignored;
+        std::filesystem::remove(m_partial, ignored);
+    }
+}
+
 void write_file_aside(const std::filesystem::path& dir, std::string_view name, std::string_view text)
+{
+    write_synced(dir, name, text).publish();
+}
+
+PartialFile write_synced(const std::filesystem::path& dir, std::string_view name, std::string_view text)
 {
     PartialFile file = PartialFile::create(dir, name);
     file.append(text);
-    file.commit();
+    file.sync();
+    return file;
 }
 
 void create_output_directory(const std::filesystem::path& dir)

@@ -53,8 +53,14 @@ public:
 
     [[nodiscard]] bool is_open() const { return m_fd >= 0; }
     void append(std::string_view data);
-    /// fsync, close, rename to the final name. Throws IoError.
+    /// fsync and close: the partial file is whole on disk. Throws IoError.
+    void sync();
+    /// Renames the synced partial file to its final name. Throws IoError.
+    void publish();
+    /// sync, then publish.
     void commit();
+    /// Closes the file and removes the partial file (an output that is not to be kept).
+    void discard() noexcept;
 
 private:
     PartialFile(int fd, std::filesystem::path partial, std::filesystem::path final_path);
@@ -67,6 +73,9 @@ private:
 
 /// Writes `text` to DIR/NAME through DIR/.NAME.partial (for whole files such as manifest.json).
 void write_file_aside(const std::filesystem::path& dir, std::string_view name, std::string_view text);
+
+/// Writes `text` to DIR/.NAME.partial and syncs it, to be published later.
+[[nodiscard]] PartialFile write_synced(const std::filesystem::path& dir, std::string_view name, std::string_view text);
 
 /// Creates `dir` and its parents. Throws IoError with the reason.
 void create_output_directory(const std::filesystem::path& dir);

@@ -522,13 +522,16 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
         return summary;  // the partial files stay; their destructors close them
     }
 
-    if (field.file.is_open()) {
-        field.file.commit();
+    // Every file is synced, the manifest's included, before any is renamed: a file that cannot
+    // be written leaves none under its final name.
+    const bool with_field = field.file.is_open(), with_curve = curve.file.is_open();
+    if (with_field) {
+        field.file.sync();
     }
-    if (curve.file.is_open()) {
-        curve.file.commit();
+    if (with_curve) {
+        curve.file.sync();
     }
-    points.commit();
+    points.sync();
 
     Manifest manifest = manifest_for(config);
     manifest.started_utc = started;
@@ -540,7 +543,15 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     manifest.resumed_points = summary.resumed_points;
     manifest.shard = options.shard;
     manifest.plans = summary.plans;
-    write_file_aside(dir, manifest_name, manifest_text(manifest));
+    PartialFile manifest_file = write_synced(dir, manifest_name, manifest_text(manifest));
+    if (with_field) {
+        field.file.publish();
+    }
+    if (with_curve) {
+        curve.file.publish();
+    }
+    points.publish();
+    manifest_file.publish();  // last: it marks a finished directory
     if (tables) {
         try {
             tables->write(dir);

@@ -370,7 +370,7 @@ def output_full_disk(sweep, work):
     files = [os.path.getsize(os.path.join(sweep.reference, name)) for name in os.listdir(sweep.reference)]
     pages = sum((size + page - 1) // page for size in files)  # tmpfs gives each file whole pages
     # Sizes that fill up early, in the middle, and in the last pages: the last of points.csv,
-    # manifest.json (written after the renames) and the tables.
+    # manifest.json (synced before the renames) and the tables.
     sizes = sorted({1, 2, 3, pages // 8, pages // 4, pages // 2, (3 * pages) // 4,
                     pages - 5, pages - 4, pages - 3, pages - 2, pages - 1})
     sizes = [s for s in sizes if 0 < s < pages]
@@ -393,6 +393,12 @@ def output_full_disk(sweep, work):
             print(f"{size} pages: {line}")
             if os.path.isdir(out):
                 sweep.check_final_files(out)
+                # Every file is synced before any is renamed: without a manifest, no result file
+                # is under its final name (a full disk cannot stop a rename).
+                names = set(os.listdir(out))
+                if "manifest.json" not in names:
+                    early = sorted(names & {"points.csv", "field.csv", "curve.csv"})
+                    check(not early, f"{size} pages: {early} under final names without manifest.json")
             mounts.remount(where, f"size={(pages + 64) * page}")
             resume = sweep.run(out, "--resume")
             check(resume.returncode == 0, f"{size} pages: resume exited {resume.returncode}: {resume.stderr}")

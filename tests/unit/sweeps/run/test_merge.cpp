@@ -32,6 +32,17 @@ std::string merge_error(const fs::path& dir)
     return "no error";
 }
 
+/// Whether `dir` holds its shard folders and nothing else: no merged file, final or partial.
+bool only_shards(const fs::path& dir)
+{
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        if (!entry.is_directory() || entry.path().filename().string().rfind("shard-", 0) != 0) {
+            return false;
+        }
+    }
+    return true;
+}
+
 }  // namespace
 
 TEST_CASE("shards merged equal one run, for several shard counts")
@@ -83,7 +94,7 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
         run_shard(config, dir.path(), 0, 3);
         run_shard(config, dir.path(), 2, 3);
         CHECK(merge_error(dir.path()).find("shard-1-of-3: missing") != std::string::npos);
-        CHECK_FALSE(fs::exists(dir / "points.csv"));
+        CHECK(only_shards(dir.path()));
     }
     SUBCASE("an unfinished shard")
     {
@@ -110,16 +121,18 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
     }
     SUBCASE("a row lost from a shard")
     {
+        // With a field and a curve, which are merged before points.csv is checked.
+        const Config with_files = small_config({"scene.output.field=true", "scene.output.curve=true"});
         ScratchDir dir;
-        run_shard(config, dir.path(), 0, 2);
-        run_shard(config, dir.path(), 1, 2);
+        run_shard(with_files, dir.path(), 0, 2);
+        run_shard(with_files, dir.path(), 1, 2);
         const fs::path file = dir / "shard-1-of-2" / "points.csv";
         std::string text = read_text(file);
         const std::size_t second = text.find('\n', text.find('\n') + 1) + 1;
         text.erase(second, text.find('\n', second) + 1 - second);  // drops point 3
         std::ofstream(file, std::ios::binary) << text;
         CHECK(merge_error(dir.path()).find("expected point 3, found 5") != std::string::npos);
-        CHECK_FALSE(fs::exists(dir / "points.csv"));
+        CHECK(only_shards(dir.path()));
     }
     SUBCASE("a row with a wrong parameter hash")
     {
@@ -135,6 +148,7 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
         }
         std::ofstream(file, std::ios::binary) << text;
         CHECK(merge_error(dir.path()).find("point 2 has parameter_hash 0123456789abcdef") != std::string::npos);
+        CHECK(only_shards(dir.path()));
     }
     SUBCASE("no shards at all")
     {

@@ -1,6 +1,7 @@
 #include "sweep_spec.hpp"
 
 #include "../expand/range.hpp"
+#include "../run/row.hpp"
 #include "dotted_path.hpp"
 
 #include <algorithm>
@@ -301,6 +302,7 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
         out.push_back({pointer, 0, 0, "\"" + path + "\" is not a swept parameter" + suggestion(path, swept) +
                                           " (swept: " + listed + ")"});
     };
+    const std::vector<std::string> columns = points_header(swept);
     std::map<std::string, std::string> names;
     static constexpr std::array<const char*, 5> fields = {"name", "value", "rows", "columns", "reduce"};
     const json& block = document["tables"];
@@ -321,6 +323,13 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
         spec.reduce = t.at("reduce").get<std::string>();
         if (const auto [first, inserted] = names.emplace(spec.name, where); !inserted)
             out.push_back({where + "/name", 0, 0, "table \"" + spec.name + "\" is also declared at " + first->second});
+        for (const char* own : {"points", "summary", "field", "curve"})
+            if (spec.name == own)
+                out.push_back({where + "/name", 0, 0, "\"" + spec.name + "\" is taken by the file " + spec.name +
+                                                          ".csv that a run writes itself"});
+        if (std::find(columns.begin(), columns.end(), spec.value) == columns.end())
+            out.push_back({where + "/value", 0, 0, "\"" + spec.value + "\" is not a column of points.csv" +
+                                                       suggestion(spec.value, columns)});
         check_swept(spec.rows, where + "/rows");
         if (!spec.columns.empty()) {
             check_swept(spec.columns, where + "/columns");

@@ -94,4 +94,8 @@ std::string_view default_config_text();
 /// crossing that does not exist, ...).
 Scene to_scene(const nlohmann::json& scene);
 
+/// The bed of a checked scene object alone: a scene whose load misses the bed still has one.
+/// Throws ConfigError (at /scene/bed) for numbers that together make no bed.
+BedGeometry to_bed(const nlohmann::json& scene);
+
 }  // namespace stringbed::sweeps

@@ -83,6 +83,15 @@ Method method_of(const std::string& name) { return name == "adaptive" ? Method::
 
 }  // namespace
 
+BedGeometry to_bed(const json& scene) {
+    try {
+        return build_bed(scene.at("bed"));
+    } catch (const std::invalid_argument& e) {
+        // Numbers each within bounds that together make no bed (a main outside the outline).
+        throw ConfigError("", {{"/scene/bed", 0, 0, e.what()}});
+    }
+}
+
 Scene to_scene(const json& scene) {
     std::vector<Diagnostic> problems;
     Scene s;
@@ -93,12 +102,7 @@ Scene to_scene(const json& scene) {
         const json& load = scene.at("load");
         const json& solver = scene.at("solver");
         const json& output = scene.at("output");
-        try {
-            s.bed = build_bed(scene.at("bed"));
-        } catch (const std::invalid_argument& e) {
-            // Numbers each within bounds that together make no bed (a main outside the outline).
-            throw ConfigError("", {{"/scene/bed", 0, 0, e.what()}});
-        }
+        s.bed = to_bed(scene);
         s.mains = {mains.at("tension_N").get<double>(), mains.at("diameter_mm").get<double>()};
         s.crosses = {crosses.at("tension_N").get<double>(), crosses.at("diameter_mm").get<double>()};
         s.friction = {friction.at("mu").get<double>(), friction.at("slip_mm").get<double>(),

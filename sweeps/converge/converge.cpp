@@ -1,5 +1,6 @@
 #include "converge.hpp"
 
+#include "../run/partial_file.hpp"
 #include "../table/csv.hpp"
 #include "engine/solver/simulate.hpp"
 
@@ -61,19 +62,6 @@ ConvergeRow row_of(const std::string& method, const std::string& setting, const 
     row.wall_ms = t.wall_ms;
     row.cpu_ms = t.cpu_ms;
     return row;
-}
-
-void write_atomically(const std::filesystem::path& path, const std::string& text) {
-    std::string name = ".";
-    name.append(path.filename().string()).append(".partial");
-    const std::filesystem::path aside = path.parent_path() / name;
-    {
-        std::ofstream out(aside, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.flush();
-        if (!out) throw std::runtime_error("cannot write " + aside.string());
-    }
-    std::filesystem::rename(aside, path);
 }
 
 std::string xml_escape(const std::string& text) {
@@ -187,7 +175,7 @@ ConvergeStudy run_converge(const Scene& scene, const ConvergeOptions& options) {
 }
 
 void write_converge(const ConvergeStudy& study, const std::string& title, const std::filesystem::path& dir) {
-    std::filesystem::create_directories(dir);
+    create_output_directory(dir);
     std::string csv = csv_row({"method", "setting", "status", "stiffness_N_per_mm", "slipped", "error",
                                "error_estimate", "factorizations", "wall_ms", "cpu_ms"});
     for (const ConvergeRow& r : study.rows)
@@ -195,8 +183,8 @@ void write_converge(const ConvergeStudy& study, const std::string& title, const 
                         format_number(static_cast<long long>(r.slipped)), format_number(r.error),
                         format_number(r.error_estimate), format_number(static_cast<long long>(r.factorizations)),
                         format_number(r.wall_ms), format_number(r.cpu_ms)});
-    write_atomically(dir / "converge.csv", csv);
-    write_atomically(dir / "work-precision.svg", svg_plot(study, title));
+    write_file_aside(dir, "converge.csv", csv);
+    write_file_aside(dir, "work-precision.svg", svg_plot(study, title));
 }
 
 }  // namespace stringbed::sweeps

@@ -10,7 +10,8 @@ set(cli_cases
   disk_full_midway
   interrupt_and_resume
   shard_and_merge
-  shard_from_slurm)
+  shard_from_slurm
+  bed_of_head_map)
 foreach(case IN LISTS cli_cases)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:stringbed>)

@@ -229,6 +229,27 @@ shard_from_slurm)
     expect_in stderr "SLURM_ARRAY_TASK_ID is not set"
     ;;
 
+bed_of_head_map)
+    # A map over every (main, cross) of a head: its first point loads a corner outside the
+    # outline, which fails as a row but still has a bed to draw.
+    cat >map.json <<'JSON'
+{
+  "name": "map",
+  "scene": { "bed": { "shape": "preset", "preset": "16x19-100" },
+             "load": { "at": { "main": 1, "cross": 1 } }, "solver": { "increments": 1 } },
+  "sweep": { "grid": [ { "path": "scene.load.at.cross", "from": 1, "to": 19, "step": 1 },
+                       { "path": "scene.load.at.main", "from": 1, "to": 16, "step": 1 } ] }
+}
+JSON
+    expect_exit 0 "$stringbed" bed map.json --out bed.csv
+    [[ $(grep -c '^main,' bed.csv) == 16 && $(grep -c '^cross,' bed.csv) == 19 ]] ||
+        fail "bed.csv must list the head's 16 mains and 19 crosses"
+    # converge needs the config's own scene to be loadable: one line naming the file and the key.
+    expect_exit 2 "$stringbed" converge map.json --out conv
+    expect_in stderr "map.json: /scene/load/at: main 1 and cross 1 do not cross inside the frame"
+    [[ $(wc -l <stderr) == 1 ]] || fail "one line per problem"
+    ;;
+
 *)
     fail "unknown case"
     ;;

@@ -6,7 +6,8 @@
 #include "sweeps/expand/expand.hpp"
 #include "sweeps/table/csv.hpp"
 
-#include <cstdio>
+#include <cerrno>
+#include <cstring>
 #include <exception>
 #include <fstream>
 #include <iostream>
@@ -22,11 +23,12 @@ int bed_command(const BedArgs& args) {
                      std::to_string(expansion.size()) + " points");
         return exit_usage;
     }
-    Scene scene;
+    // Only the bed: a point whose load misses it (a head map's corners) still has one to draw.
+    BedGeometry bed;
     try {
-        scene = sweeps::to_scene(expansion.scene(args.point));
+        bed = sweeps::to_bed(expansion.scene(args.point));
     } catch (const sweeps::ConfigError& error) {
-        for (const sweeps::Diagnostic& d : error.diagnostics()) std::fprintf(stderr, "%s\n", d.to_string(error.source()).c_str());
+        report_scene_error(*config, args.point, error);
         return exit_usage;
     }
     std::string text = sweeps::csv_row({"family", "index", "position_mm", "begin_mm", "end_mm"});
@@ -35,16 +37,17 @@ int bed_command(const BedArgs& args) {
             text += sweeps::csv_row({family, std::to_string(k + 1), sweeps::format_number(lines[k].position_mm),
                                      sweeps::format_number(lines[k].begin_mm), sweeps::format_number(lines[k].end_mm)});
     };
-    add("main", scene.bed.mains);
-    add("cross", scene.bed.crosses);
+    add("main", bed.mains);
+    add("cross", bed.crosses);
     if (args.out.empty() || args.out == "-") {
         std::cout << text;
         return exit_ok;
     }
+    errno = 0;
     std::ofstream out(args.out, std::ios::binary | std::ios::trunc);
     out << text;
     if (!out.flush()) {
-        report_error("cannot write " + args.out);
+        report_error("cannot write " + args.out + (errno != 0 ? std::string(": ") + std::strerror(errno) : ""));
         return exit_io;
     }
     return exit_ok;

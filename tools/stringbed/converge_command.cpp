@@ -18,7 +18,7 @@ int converge_command(const ConvergeArgs& args) {
     try {
         scene = sweeps::to_scene(config->document.at("scene"));
     } catch (const sweeps::ConfigError& error) {
-        for (const sweeps::Diagnostic& d : error.diagnostics()) std::fprintf(stderr, "%s\n", d.to_string(error.source()).c_str());
+        report_scene_error(*config, std::nullopt, error);
         return exit_usage;
     }
     const std::filesystem::path out =

@@ -8,6 +8,16 @@ namespace stringbed::cli {
 
 void report_error(const std::string& message) { std::cerr << "stringbed: " << message << '\n'; }
 
+void report_scene_error(const sweeps::Config& config, std::optional<std::size_t> point,
+                        const sweeps::ConfigError& error)
+{
+    const std::string source =
+        config.source + (point ? ": point " + std::to_string(*point) : std::string());
+    for (const sweeps::Diagnostic& d : error.diagnostics()) {
+        std::cerr << d.to_string(source) << '\n';
+    }
+}
+
 std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args)
 {
     std::string text;

@@ -16,4 +16,9 @@ std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args);
 /// Prints "stringbed: MESSAGE" on stderr.
 void report_error(const std::string& message);
 
+/// Prints each problem of a scene built from the config, one line each, as
+/// "SOURCE: point N: POINTER: MESSAGE" (without "point N" for the config's own scene).
+void report_scene_error(const sweeps::Config& config, std::optional<std::size_t> point,
+                        const sweeps::ConfigError& error);
+
 }  // namespace stringbed::cli

@@ -1,5 +1,4 @@
 #include "commands.hpp"
-#include "load.hpp"
 
 #include "sweeps/table/compare.hpp"
 
@@ -20,7 +19,7 @@ int compare_command(const CompareArgs& args)
             options.set_atol(atol);
         }
     } catch (const std::invalid_argument& error) {
-        report_error(error.what());
+        std::cout << "error: " << error.what() << '\n';  // as compare_results reports what it cannot read
         return sweeps::compare_unreadable;
     }
     return sweeps::compare_results(args.a, args.b, options, std::cout);

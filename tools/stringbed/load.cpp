@@ -1,5 +1,8 @@
 #include "load.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -26,13 +29,24 @@ std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args)
         text = std::string(sweeps::default_config_text());
         source = "<embedded default>";
     } else {
+        std::error_code kind;
+        if (std::filesystem::is_directory(args.config_path, kind)) {
+            report_error(args.config_path + ": cannot read the config file: it is a directory");
+            return std::nullopt;
+        }
+        errno = 0;
         std::ifstream in(args.config_path, std::ios::binary);
         if (!in) {
-            report_error(args.config_path + ": cannot read the config file");
+            report_error(args.config_path + ": cannot read the config file" +
+                         (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
             return std::nullopt;
         }
         std::ostringstream buffer;
         buffer << in.rdbuf();
+        if (in.bad()) {
+            report_error(args.config_path + ": cannot read the config file");
+            return std::nullopt;
+        }
         text = buffer.str();
         source = args.config_path;
     }

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <csignal>
 #include <iostream>
 #include <stdexcept>
@@ -144,14 +145,19 @@ int run_command(const RunArgs& args)
             return code;
         }
     }
+    const auto count = [](std::size_t n, const char* one) {
+        return std::to_string(n) + " " + one + (n == 1 ? "" : "s");
+    };
     std::cout << (summary.already_complete ? "already complete: " : "wrote ")
-              << (summary.dir / "points.csv").string() << ": " << summary.points << " points, "
+              << (summary.dir / "points.csv").string() << ": " << count(summary.points, "point") << ", "
               << summary.failures << " failed";
     if (summary.resumed_points > 0 && !summary.already_complete) {
         std::cout << " (" << summary.resumed_points << " kept from the interrupted run)";
     }
     if (!summary.already_complete) {
-        std::cout << ", " << summary.threads << " threads, " << seconds << " s";
+        char elapsed[32];
+        std::snprintf(elapsed, sizeof elapsed, "%.3g s", seconds);
+        std::cout << ", " << count(static_cast<std::size_t>(summary.threads), "thread") << ", " << elapsed;
     }
     std::cout << '\n';
     return summary.failures > 0 ? exit_points_failed : exit_ok;

@@ -36,7 +36,9 @@ std::string join_lines(const std::string& source, const std::vector<Diagnostic>&
 /// reporting why it could not.
 std::string apply_set(json& document, const std::string& set, const Schema& schema, std::vector<Diagnostic>& out) {
     const auto fail = [&](const std::string& message) {
-        out.push_back({"", 0, 0, "--set " + set + ": " + message});
+        Diagnostic d{"", 0, 0, "--set " + set + ": " + message};
+        d.in_set_argument = true;
+        out.push_back(std::move(d));
         return std::string();
     };
     const auto equals = set.find('=');
@@ -219,6 +221,7 @@ Config load_config(std::string_view text, std::string_view source, const LoadOpt
     }
     if (!problems.empty()) {
         for (auto& d : problems) {
+            if (d.in_set_argument) continue;
             const bool from_set = std::any_of(set_pointers.begin(), set_pointers.end(), [&d](const std::string& p) {
                 return d.pointer == p || d.pointer.rfind(p + "/", 0) == 0;
             });

@@ -28,6 +28,8 @@ struct Diagnostic {
     /// corners. load_config refuses the config for it only when every point it checks has it;
     /// otherwise such points fail alone when they run, as invalid_scene rows.
     bool point_only = false;
+    /// A problem of a --set argument itself (its syntax, its path): it has no place in the text.
+    bool in_set_argument = false;
 
     /// "SOURCE:LINE:COLUMN: POINTER: MESSAGE" (the parts that are known), one line.
     [[nodiscard]] std::string to_string(std::string_view source) const;

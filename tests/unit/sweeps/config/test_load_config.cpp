@@ -32,6 +32,9 @@ TEST_CASE("--set: an unknown path suggests the nearest, a bad value is checked l
     CHECK(problems[0].pointer.empty());
     CHECK(problems[0].message == "--set scene.load.angle=30: unknown path \"scene.load.angle\"; did you mean \"scene.load.angle_deg\"?");
     CHECK(problems[1].message == "--set novalue: expected PATH=VALUE, e.g. scene.load.angle_deg=30");
+    // A problem of the argument itself has no place in the file.
+    CHECK(problems[0].line == 0);
+    CHECK(problems[1].line == 0);
     CHECK(problem_at(problems, "/scene/load/force_N").message == "must be > 0, got -1.0 (from --set)");
     // A set value changes the hash.
     LoadOptions angle;

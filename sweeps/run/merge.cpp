@@ -138,28 +138,31 @@ public:
     Staged& operator=(const Staged&) = delete;
     ~Staged()
     {
-        if (!m_published) {
-            for (PartialFile& file : m_files) {
-                file.discard();
-            }
+        for (PartialFile& file : m_files) {
+            file.discard();  // a file already published has nothing left to discard
         }
     }
     PartialFile& add(PartialFile file) { return m_files.emplace_back(std::move(file)); }
-    /// Syncs every file, then renames them in the order they were added.
-    void publish()
+    /// Syncs every file, then renames them in the order they were added (the manifest last). A
+    /// manifest of an earlier merge is removed first, so that a rename that fails midway leaves
+    /// a directory that does not look finished.
+    void publish(const fs::path& dir)
     {
         for (PartialFile& file : m_files) {
             file.sync();
         }
+        std::error_code error;
+        fs::remove(dir / "manifest.json", error);
+        if (error) {
+            throw IoError((dir / "manifest.json").string() + ": cannot replace: " + error.message());
+        }
         for (PartialFile& file : m_files) {
             file.publish();
         }
-        m_published = true;
     }
 
 private:
     std::deque<PartialFile> m_files;  // stable references as files are added
-    bool m_published = false;
 };
 
 /// field.csv or curve.csv: each point's rows come from the shard that owns the point.
@@ -311,7 +314,7 @@ MergeSummary merge_shards(const fs::path& dir)
     manifest.plans = summary.plans;
     PartialFile& manifest_file = staged.add(PartialFile::create(dir, "manifest.json"));
     manifest_file.append(manifest_text(manifest));
-    staged.publish();  // the manifest last
+    staged.publish(dir);  // the manifest last
 
     summary.config = std::move(config);
     return summary;

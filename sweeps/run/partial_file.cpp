@@ -122,12 +122,10 @@ void PartialFile::append(std::string_view data) { write_all(m_fd, data, m_partia
 
 void PartialFile::sync()
 {
+    // The descriptor stays open, and with it the lock, until publish() has renamed the file: a
+    // second writer is refused until then.
     if (::fsync(m_fd) != 0) {
         fail(m_partial, "sync", errno);
-    }
-    const int fd = std::exchange(m_fd, -1);
-    if (::close(fd) != 0) {
-        fail(m_partial, "close", errno);
     }
 }
 
@@ -139,6 +137,9 @@ void PartialFile::publish()
         throw IoError(m_final.string() + ": cannot rename from " + m_partial.filename().string() +
                       ": " + error.message());
     }
+    // The data reached the disk with fsync; closing a synced descriptor cannot lose it.
+    close_quietly();
+    m_partial.clear();  // published: nothing left to discard
 }
 
 void PartialFile::commit()

@@ -53,9 +53,9 @@ public:
 
     [[nodiscard]] bool is_open() const { return m_fd >= 0; }
     void append(std::string_view data);
-    /// fsync and close: the partial file is whole on disk. Throws IoError.
+    /// fsync: the partial file is whole on disk. It stays open and locked. Throws IoError.
     void sync();
-    /// Renames the synced partial file to its final name. Throws IoError.
+    /// Renames the synced partial file to its final name, then closes it. Throws IoError.
     void publish();
     /// sync, then publish.
     void commit();

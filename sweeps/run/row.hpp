@@ -85,8 +85,9 @@ struct PointRecord {
     [[nodiscard]] bool ok() const { return status == "ok"; }
 };
 
-/// The points.csv fields of a record, in points_header() order. A failed point has every
-/// numeric result cell empty (wall_ms aside) and keeps its status, message and plan.
+/// The points.csv fields of a record, in points_header() order. A failed point has the cells of
+/// its solution empty and keeps its status, message, plan, wall_ms and the five cells that
+/// describe its scene (result_columns).
 [[nodiscard]] std::vector<std::string> points_fields(const PointRecord& record);
 
 /// The field.csv / curve.csv rows of a record (CSV text); none for a failed point, whose field

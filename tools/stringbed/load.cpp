@@ -43,10 +43,6 @@ std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args)
         }
         std::ostringstream buffer;
         buffer << in.rdbuf();
-        if (in.bad()) {
-            report_error(args.config_path + ": cannot read the config file");
-            return std::nullopt;
-        }
         text = buffer.str();
         source = args.config_path;
     }

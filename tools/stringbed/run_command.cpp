@@ -156,7 +156,7 @@ int run_command(const RunArgs& args)
     }
     if (!summary.already_complete) {
         char elapsed[32];
-        std::snprintf(elapsed, sizeof elapsed, "%.3g s", seconds);
+        std::snprintf(elapsed, sizeof elapsed, seconds < 100.0 ? "%.3g s" : "%.0f s", seconds);
         std::cout << ", " << count(static_cast<std::size_t>(summary.threads), "thread") << ", " << elapsed;
     }
     std::cout << '\n';

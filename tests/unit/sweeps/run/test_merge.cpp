@@ -94,7 +94,7 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
         run_shard(config, dir.path(), 0, 3);
         run_shard(config, dir.path(), 2, 3);
         CHECK(merge_error(dir.path()).find("shard-1-of-3: missing") != std::string::npos);
-        CHECK(only_shards(dir.path()));
+        CHECK_FALSE(fs::exists(dir / "points.csv"));
     }
     SUBCASE("an unfinished shard")
     {

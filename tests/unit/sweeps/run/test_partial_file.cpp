@@ -51,6 +51,27 @@ TEST_CASE("a partial file being written cannot be opened by a second writer")
     CHECK_NOTHROW((void)PartialFile::reopen(dir.path(), "points.csv", 7));
 }
 
+TEST_CASE("a synced partial file stays locked until it is published, and a discarded one is gone")
+{
+    ScratchDir dir;
+    PartialFile file = PartialFile::create(dir.path(), "points.csv");
+    file.append("header\n");
+    file.sync();
+    CHECK_THROWS_AS((void)PartialFile::reopen(dir.path(), "points.csv", 0), OutputBusy);
+    CHECK_FALSE(std::filesystem::exists(dir / "points.csv"));
+    file.publish();
+    CHECK(read_text(dir / "points.csv") == "header\n");
+    CHECK_FALSE(std::filesystem::exists(dir / ".points.csv.partial"));
+    file.discard();  // published: nothing to remove
+    CHECK(std::filesystem::exists(dir / "points.csv"));
+
+    PartialFile dropped = PartialFile::create(dir.path(), "field.csv");
+    dropped.append("rows\n");
+    dropped.discard();
+    CHECK_FALSE(std::filesystem::exists(dir / ".field.csv.partial"));
+    CHECK_FALSE(std::filesystem::exists(dir / "field.csv"));
+}
+
 TEST_CASE("a full disk is an IoError naming the file")
 {
     const int fd = ::open("/dev/full", O_WRONLY);

@@ -302,7 +302,11 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
         out.push_back({pointer, 0, 0, "\"" + path + "\" is not a swept parameter" + suggestion(path, swept) +
                                           " (swept: " + listed + ")"});
     };
-    const std::vector<std::string> columns = points_header(swept);
+    // points.csv's columns (run/row.hpp's points_header, from its header-only lists: the config
+    // code is built without the runner's sources, as in the fuzz target).
+    std::vector<std::string> columns(point_key_columns.begin(), point_key_columns.end());
+    columns.insert(columns.end(), swept.begin(), swept.end());
+    columns.insert(columns.end(), result_columns.begin(), result_columns.end());
     std::map<std::string, std::string> names;
     static constexpr std::array<const char*, 5> fields = {"name", "value", "rows", "columns", "reduce"};
     const json& block = document["tables"];

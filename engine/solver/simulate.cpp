@@ -45,6 +45,12 @@ Vector load_weights(const Topology& t, const Load& load, int load_node) {
     return w / w.sum();
 }
 
+/// A point that did not reach full load has no stiffness or deflection to report.
+void drop_full_load_results(Result& r) {
+    r.stiffness_N_per_mm = Result::nan;
+    r.deflection_mm = Result::nan;
+}
+
 void finish(const Scene& scene, const Plan& plan, const Topology& t, int load_node,
             const LoadPathState& s, Result& r) {
     const double f_z = scene.load.force_N * std::cos(scene.load.angle_deg * M_PI / 180.0);
@@ -67,12 +73,8 @@ void finish(const Scene& scene, const Plan& plan, const Topology& t, int load_no
         }
     }
     if (r.status != Status::ok) {
-        // A point that did not reach full load has no stiffness or deflection to report; an
-        // ill-conditioned one keeps its numbers, flagged by its status.
-        if (r.status != Status::ill_conditioned) {
-            r.stiffness_N_per_mm = Result::nan;
-            r.deflection_mm = Result::nan;
-        }
+        // An ill-conditioned point keeps its numbers, flagged by its status.
+        if (r.status != Status::ill_conditioned) drop_full_load_results(r);
         return;
     }
     const bool finite = std::isfinite(r.stiffness_N_per_mm) && std::isfinite(r.deflection_mm) &&
@@ -142,8 +144,7 @@ void estimate_paper_error(const Scene& scene, const Plan& plan, const Assembler&
         r.status = Status::collapsed_segment;
         r.message = a.message + ", before full load (found by the adaptive run behind the error "
                                 "estimate; the paper scheme's slides lag and miss it)";
-        r.stiffness_N_per_mm = Result::nan;  // as finish leaves a point that did not reach full load
-        r.deflection_mm = Result::nan;
+        drop_full_load_results(r);
         return;
     }
     if (a.status != Status::ok || !std::isfinite(a.deflection_error)) return;

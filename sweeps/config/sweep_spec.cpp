@@ -302,11 +302,7 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
         out.push_back({pointer, 0, 0, "\"" + path + "\" is not a swept parameter" + suggestion(path, swept) +
                                           " (swept: " + listed + ")"});
     };
-    // points.csv's columns (run/row.hpp's points_header, from its header-only lists: the config
-    // code is built without the runner's sources, as in the fuzz target).
-    std::vector<std::string> columns(point_key_columns.begin(), point_key_columns.end());
-    columns.insert(columns.end(), swept.begin(), swept.end());
-    columns.insert(columns.end(), result_columns.begin(), result_columns.end());
+    const std::vector<std::string> columns = points_header(swept);
     std::map<std::string, std::string> names;
     static constexpr std::array<const char*, 5> fields = {"name", "value", "rows", "columns", "reduce"};
     const json& block = document["tables"];
@@ -327,7 +323,7 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
         spec.reduce = t.at("reduce").get<std::string>();
         if (const auto [first, inserted] = names.emplace(spec.name, where); !inserted)
             out.push_back({where + "/name", 0, 0, "table \"" + spec.name + "\" is also declared at " + first->second});
-        for (const char* own : {"points", "summary", "field", "curve"})
+        for (const std::string_view own : run_file_stems)
             if (spec.name == own)
                 out.push_back({where + "/name", 0, 0, "\"" + spec.name + "\" is taken by the file " + spec.name +
                                                           ".csv that a run writes itself"});

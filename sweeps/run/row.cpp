@@ -19,14 +19,6 @@ SceneFigures scene_figures(const Scene& scene)
     return {pattern_stats(scene.bed), scene.load.at};
 }
 
-std::vector<std::string> points_header(const std::vector<std::string>& paths)
-{
-    std::vector<std::string> header(point_key_columns.begin(), point_key_columns.end());
-    header.insert(header.end(), paths.begin(), paths.end());
-    header.insert(header.end(), result_columns.begin(), result_columns.end());
-    return header;
-}
-
 std::string parameter_cell(const nlohmann::json& value)
 {
     if (value.is_string()) {

@@ -46,6 +46,9 @@ inline constexpr std::array<std::string_view, 9> field_columns{
 inline constexpr std::array<std::string_view, 4> curve_columns{"point", "step", "force_N",
                                                                "deflection_mm"};
 
+/// The stems of the CSV files a run writes itself (STEM.csv), which no table may take.
+inline constexpr std::array<std::string_view, 4> run_file_stems{"points", "summary", "field", "curve"};
+
 /// 1 N/mm in lb/in: 25.4 mm per inch over 4.4482216152605 N per pound-force (exact definitions).
 [[nodiscard]] double to_lb_per_in(double stiffness_N_per_mm);
 
@@ -53,8 +56,15 @@ inline constexpr std::array<std::string_view, 4> curve_columns{"point", "step", 
 /// same config.
 [[nodiscard]] bool is_timing_column(std::string_view name);
 
-/// The header of points.csv for these swept paths (Expansion::paths()).
-[[nodiscard]] std::vector<std::string> points_header(const std::vector<std::string>& paths);
+/// The header of points.csv for these swept paths (Expansion::paths()). Defined here, so that the
+/// config code (which checks a table's value against it) needs none of the runner's sources.
+[[nodiscard]] inline std::vector<std::string> points_header(const std::vector<std::string>& paths)
+{
+    std::vector<std::string> header(point_key_columns.begin(), point_key_columns.end());
+    header.insert(header.end(), paths.begin(), paths.end());
+    header.insert(header.end(), result_columns.begin(), result_columns.end());
+    return header;
+}
 
 /// A swept value as a cell: strings unquoted, numbers via format_number, booleans true/false,
 /// anything else as its compact JSON dump.

@@ -524,11 +524,10 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
 
     // Every file is synced, the manifest's included, before any is renamed: a file that cannot
     // be written leaves none under its final name.
-    const bool with_field = field.file.is_open(), with_curve = curve.file.is_open();
-    if (with_field) {
+    if (field.file.is_open()) {
         field.file.sync();
     }
-    if (with_curve) {
+    if (curve.file.is_open()) {
         curve.file.sync();
     }
     points.sync();
@@ -544,10 +543,10 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     manifest.shard = options.shard;
     manifest.plans = summary.plans;
     PartialFile manifest_file = write_synced(dir, manifest_name, manifest_text(manifest));
-    if (with_field) {
+    if (field.file.is_open()) {  // synced files stay open until they are published
         field.file.publish();
     }
-    if (with_curve) {
+    if (curve.file.is_open()) {
         curve.file.publish();
     }
     points.publish();

@@ -1,6 +1,7 @@
 #include "aggregate.hpp"
 
 #include "../run/partial_file.hpp"
+#include "../run/row.hpp"
 #include "csv.hpp"
 #include "parse.hpp"
 
@@ -306,8 +307,7 @@ void check_names(const std::vector<TableSpec>& tables)
             table.name == "." || table.name == ".." || table.name.front() == '.') {
             throw std::runtime_error(where + "name must be a plain file name stem");
         }
-        if (table.name == "points" || table.name == "summary" || table.name == "field" ||
-            table.name == "curve") {
+        if (std::find(run_file_stems.begin(), run_file_stems.end(), table.name) != run_file_stems.end()) {
             throw std::runtime_error(where + "name is taken by the file " + table.name +
                                      ".csv a run writes itself");
         }

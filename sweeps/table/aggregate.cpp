@@ -38,8 +38,6 @@ std::size_t edit_distance(std::string_view a, std::string_view b)
     return previous[b.size()];
 }
 
-bool is_timing_column(std::string_view name) { return name.ends_with("_ms"); }
-
 /// The header of points.csv, with the column of each name.
 struct Header {
     std::string file;

@@ -1,4 +1,5 @@
 #include "compare.hpp"
+#include "../run/row.hpp"
 
 #include "csv.hpp"
 #include "parse.hpp"
@@ -20,8 +21,6 @@ namespace {
 /// Result columns that hold counts, compared exactly whatever their cells look like.
 constexpr std::array<std::string_view, 6> integer_columns{
     "point", "slipped", "crossings", "increments", "factorizations", "solves"};
-
-bool is_timing_column(std::string_view name) { return name.ends_with("_ms"); }
 
 /// A file that cannot be read as a table.
 struct Unreadable : std::runtime_error {

@@ -4,9 +4,13 @@
 #pragma GCC diagnostic ignored "-Warray-bounds"
 #include "manifest.hpp"
 
+#include "../config/json_text.hpp"
+
 #include <chrono>
 #include <ctime>
 #include <fstream>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #ifndef STRINGBED_VERSION
@@ -44,39 +48,100 @@ std::string manifest_text(const Manifest& m)
     return j.dump(2) + "\n";
 }
 
+namespace {
+
+/// The fields of a manifest, read with a located message for the first one that is missing or of
+/// the wrong type: "FILE:LINE:COLUMN: POINTER: not a stringbed manifest: expected ...".
+class ManifestReader {
+public:
+    ManifestReader(const std::filesystem::path& file, std::string text, nlohmann::json document)
+        : m_file(file), m_text(std::move(text)), m_document(std::move(document)) {}
+
+    const nlohmann::json& value(const std::string& pointer, nlohmann::json::value_t type,
+                                const char* expected) const {
+        const nlohmann::json::json_pointer at(pointer);
+        if (!m_document.contains(at)) fail(pointer, "missing");
+        const nlohmann::json& v = m_document.at(at);
+        const bool unsigned_ok = type == nlohmann::json::value_t::number_unsigned;
+        if (unsigned_ok ? !v.is_number_unsigned() : v.type() != type) {
+            fail(pointer, std::string("expected ") + expected + ", found " + v.type_name());
+        }
+        return v;
+    }
+    std::string text(const std::string& pointer) const {
+        return value(pointer, nlohmann::json::value_t::string, "a string").get<std::string>();
+    }
+    std::size_t count(const std::string& pointer) const {
+        return value(pointer, nlohmann::json::value_t::number_unsigned, "a count (0 or more)")
+            .get<std::size_t>();
+    }
+    [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+        const TextPosition at = position_of(m_text, locate(m_text, pointer));
+        const Diagnostic d{pointer, at.line, at.column, "not a stringbed manifest: " + what};
+        throw std::runtime_error(d.to_string(m_file.string()));
+    }
+    const nlohmann::json& document() const { return m_document; }
+
+private:
+    const std::filesystem::path& m_file;
+    std::string m_text;
+    nlohmann::json m_document;
+};
+
+/// A key as one JSON pointer reference token (RFC 6901: "~" as "~0", "/" as "~1").
+std::string pointer_token(const std::string& key) {
+    std::string token;
+    for (const char c : key) {
+        token += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+    }
+    return token;
+}
+
+}  // namespace
+
 Manifest read_manifest(const std::filesystem::path& file)
 {
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         throw std::runtime_error(file.string() + ": cannot read");
     }
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(in);
-        Manifest m;
-        m.config = j.at("config");
-        m.config_name = j.at("config_name").get<std::string>();
-        m.config_hash = j.at("config_hash").get<std::string>();
-        m.tool_version = j.at("tool_version").get<std::string>();
-        m.started_utc = j.at("started_utc").get<std::string>();
-        m.finished_utc = j.at("finished_utc").get<std::string>();
-        m.threads = j.at("threads").get<unsigned>();
-        m.total_points = j.at("total_points").get<std::size_t>();
-        m.points = j.at("points").get<std::size_t>();
-        m.failures = j.at("failures").get<std::size_t>();
-        m.resumed_points = j.at("resumed_points").get<std::size_t>();
-        if (!j.at("shard").is_null()) {
-            m.shard = Shard{j["shard"].at("index").get<std::size_t>(),
-                            j["shard"].at("count").get<std::size_t>()};
-        }
-        m.merged_shards = j.at("merged_shards").get<std::size_t>();
-        for (const auto& [plan, count] : j.at("plans").items()) {
-            m.plans[plan] = count.get<std::size_t>();
-        }
-        return m;
-    } catch (const nlohmann::json::exception& error) {
-        throw std::runtime_error(file.string() + ": not a stringbed manifest: " + error.what());
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    std::string text = std::move(buffer).str();
+    std::vector<Diagnostic> problems;
+    std::optional<nlohmann::json> parsed = parse_json_text(text, problems);
+    if (!parsed) {
+        Diagnostic d = problems.front();
+        d.message = "not a stringbed manifest: " + d.message;
+        throw std::runtime_error(d.to_string(file.string()));
     }
+    const ManifestReader r(file, std::move(text), std::move(*parsed));
+    if (!r.document().is_object()) r.fail("", "expected an object");
+    Manifest m;
+    m.config = r.value("/config", nlohmann::json::value_t::object, "an object");
+    m.config_name = r.text("/config_name");
+    m.config_hash = r.text("/config_hash");
+    m.tool_version = r.text("/tool_version");
+    m.started_utc = r.text("/started_utc");
+    m.finished_utc = r.text("/finished_utc");
+    const std::size_t threads = r.count("/threads");
+    if (threads > std::numeric_limits<unsigned>::max()) r.fail("/threads", "too many threads");
+    m.threads = static_cast<unsigned>(threads);
+    m.total_points = r.count("/total_points");
+    m.points = r.count("/points");
+    m.failures = r.count("/failures");
+    m.resumed_points = r.count("/resumed_points");
+    if (!r.document().contains("shard")) r.fail("/shard", "missing");
+    if (!r.document()["shard"].is_null()) {
+        r.value("/shard", nlohmann::json::value_t::object, "an object or null");
+        m.shard = Shard{r.count("/shard/index"), r.count("/shard/count")};
+    }
+    m.merged_shards = r.count("/merged_shards");
+    for (const auto& [plan, count] :
+         r.value("/plans", nlohmann::json::value_t::object, "an object").items()) {
+        m.plans[plan] = r.count("/plans/" + pointer_token(plan));
+    }
+    return m;
 }
 
 std::string utc_now()

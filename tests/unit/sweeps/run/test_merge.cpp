@@ -2,6 +2,7 @@
 #include "sweeps/run/merge.hpp"
 #include "sweeps/run/partial_file.hpp"
 #include "sweeps/run/runner.hpp"
+#include "sweeps/config/json_text.hpp"
 
 #include <doctest/doctest.h>
 
@@ -104,6 +105,38 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
         fs::remove(dir / "shard-1-of-2" / "manifest.json");
         CHECK(merge_error(dir.path()).find("not finished") != std::string::npos);
         CHECK_FALSE(fs::exists(dir / "points.csv"));
+    }
+    SUBCASE("a corrupt shard manifest: the file, line and column, the key, what was expected")
+    {
+        ScratchDir dir;
+        run_shard(config, dir.path(), 0, 2);
+        run_shard(config, dir.path(), 1, 2);
+        const fs::path file = dir / "shard-1-of-2" / "manifest.json";
+        const std::string text = read_text(file);
+        const auto message_for = [&](const std::string& corrupt) {
+            std::ofstream(file, std::ios::binary | std::ios::trunc) << corrupt;
+            const std::string message = merge_error(dir.path());
+            CHECK(message.find("[json.exception") == std::string::npos);
+            CHECK(message.find('\n') == std::string::npos);
+            CHECK(only_shards(dir.path()));
+            return message;
+        };
+        const std::string prefix = file.string() + ":";
+        CHECK(message_for("{\"tool\":\n") ==
+              prefix + "2:1: not a stringbed manifest: invalid JSON: syntax error while parsing "
+                       "value - unexpected end of input; expected '[', '{', or a literal");
+        std::string threads = text;
+        const std::size_t at = threads.find("\"threads\": ") + 11;
+        threads.replace(at, threads.find(',', at) - at, "\"two\"");
+        const TextPosition where = position_of(threads, at);
+        CHECK(message_for(threads) == prefix + std::to_string(where.line) + ":" +
+                                          std::to_string(where.column) +
+                                          ": /threads: not a stringbed manifest: expected a count "
+                                          "(0 or more), found string");
+        std::string hash = text;
+        hash.replace(hash.find("\"config_hash\""), 13, "\"config_hsh\"");
+        CHECK(message_for(hash) == prefix + "1:1: /config_hash: not a stringbed manifest: missing");
+        CHECK(message_for("[]") == prefix + "1:1: not a stringbed manifest: expected an object");
     }
     SUBCASE("shards of two configs")
     {

@@ -136,6 +136,28 @@ std::string alternatives(const json& branches) {
     return text;
 }
 
+/// "an object with main and cross, or with x_mm and y_mm" for a node whose oneOf/anyOf branches
+/// each require a set of keys; empty otherwise.
+std::string object_shapes(const json& node) {
+    for (const char* keyword : {"oneOf", "anyOf"}) {
+        const auto branches = node.find(keyword);
+        if (branches == node.end()) continue;
+        std::string text;
+        for (const auto& branch : *branches) {
+            const auto required = branch.find("required");
+            if (required == branch.end() || required->empty()) return {};
+            std::string names;
+            for (std::size_t k = 0; k < required->size(); ++k) {
+                names += (k == 0 ? "" : k + 1 == required->size() ? " and " : ", ") +
+                         (*required)[k].get<std::string>();
+            }
+            text += (text.empty() ? "an object with " : ", or with ") + names;
+        }
+        return text;
+    }
+    return {};
+}
+
 }  // namespace
 
 Schema::Schema(const json& root) : m_root(resolve(root, root, 0)) { collect_paths(m_root, "", m_paths); }
@@ -282,7 +304,24 @@ void Schema::check(json& value, const json& node, const std::string& pointer,
         std::vector<Diagnostic> ignored;
         check(probe, *condition, pointer, ignored);
         const auto branch = node.find(ignored.empty() ? "then" : "else");
-        if (branch != node.end()) check(value, *branch, pointer, out);
+        if (branch != node.end()) {
+            const std::size_t first = out.size();
+            check(value, *branch, pointer, out);
+            // A value of the condition's kind that is not one of its listed values: the list
+            // alone would hide that a value of the other kind is accepted too.
+            const auto other = node.find("else");
+            const std::string shapes = other == node.end() || !ignored.empty()
+                                           ? std::string()
+                                           : object_shapes(*other);
+            for (std::size_t k = first; k < out.size() && !shapes.empty(); ++k) {
+                std::string& message = out[k].message;
+                const std::size_t got_at = message.find(", got ");
+                if (out[k].pointer == pointer && message.rfind("must be one of ", 0) == 0 &&
+                    got_at != std::string::npos) {
+                    message.insert(got_at, ", or " + shapes);
+                }
+            }
+        }
     }
     for (const char* keyword : {"oneOf", "anyOf"}) {
         const auto branches = node.find(keyword);

@@ -93,6 +93,15 @@ TEST_CASE("enums list the allowed values and suggest the nearest") {
           "must be one of \"paper\", \"adaptive\", got \"adaptiv\"; did you mean \"adaptive\"?");
 }
 
+TEST_CASE("a name that is not one of the listed names says that an object is accepted too") {
+    const auto problems = problems_of(R"({"name": "t", "scene": {
+      "bed": {"shape": "rectangle", "mains": 16, "crosses": 16, "main_spacing_mm": 12, "cross_spacing_mm": 12},
+      "load": {"at": "middle"}}})");
+    CHECK(problem_at(problems, "/scene/load/at").message ==
+          "must be one of \"centre\", \"top\", \"bottom\", or an object with main and cross, or with "
+          "x_mm and y_mm, got \"middle\"");
+}
+
 TEST_CASE("missing required keys are each reported") {
     const auto problems = problems_of(R"({"scene": {"bed": {"shape": "rectangle", "mains": 16}, "load": {}}})");
     for (const char* pointer : {"/name", "/scene/bed/crosses", "/scene/bed/main_spacing_mm",

@@ -23,6 +23,10 @@ using nlohmann::json;
 /// has its first points checked here and the rest when they run.
 constexpr std::size_t points_checked = 10000;
 
+/// Kinds of point (Expansion::representatives) checked against the whole schema; a sweep of more
+/// kinds has the rest checked by the schema when they run.
+constexpr std::size_t kinds_checked = 10000;
+
 /// Distinct whole-scene problems reported before the rest are summarised.
 constexpr std::size_t max_point_problems = 10;
 
@@ -65,33 +69,57 @@ std::string apply_set(json& document, const std::string& set, const Schema& sche
     return pointer + "/" + escape_token(parts.back());
 }
 
-/// Builds the scenes of the first points; reports each distinct problem once, with the first
-/// point that shows it. The scenes are built on all cores (a sweep's loading is otherwise work
-/// for one thread while the others wait) and their problems gathered in point order, so the
-/// report does not depend on how the points were shared.
+/// Builds the scenes of the first points, and checks one point of each kind the sweep makes
+/// (Expansion::representatives) against the whole schema: a swept key that the point's bed shape
+/// or load position does not take (scene.bed.mains on a preset) is refused there, as it is in
+/// the base. Reports each distinct problem once, with the first point that shows it. The scenes
+/// are built on all cores (a sweep's loading is otherwise work for one thread while the others
+/// wait) and their problems gathered in point order, so the report does not depend on how the
+/// points were shared.
 void check_points(const Config& config, std::vector<Diagnostic>& out) {
     const Expansion expansion(config);
     struct Seen {
         std::size_t first = 0;
         std::size_t more = 0;
+        bool of_a_kind = false;  ///< found by the schema on a point that stands for its kind
     };
     std::map<std::pair<std::string, std::string>, Seen> seen;
     std::vector<std::pair<std::string, std::string>> order;
     std::vector<std::pair<std::string, std::string>> point_only;  // the first one found
-    const std::size_t n = std::min(expansion.size(), points_checked);
+    const std::size_t first_points = std::min(expansion.size(), points_checked);
+    std::vector<std::size_t> kinds;
+    if (!expansion.paths().empty()) kinds = expansion.representatives(kinds_checked);
+    std::vector<std::size_t> checked(first_points);
+    for (std::size_t i = 0; i < first_points; ++i) checked[i] = i;
+    for (const std::size_t i : kinds)
+        if (i >= first_points) checked.push_back(i);  // ascending: kinds is sorted
+    const std::size_t n = checked.size();
+    const Schema& schema = Schema::stringbed();
+    const json& scene_node = *schema.node_at("scene");
     struct Outcome {
         bool failed = false;
+        bool of_a_kind = false;
         std::vector<Diagnostic> diagnostics;
     };
     std::vector<Outcome> outcomes(n);
     auto check_range = [&](std::size_t begin, std::size_t end) {
         Expansion::Point point;
-        for (std::size_t i = begin; i < end; ++i) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::size_t i = checked[k];
             try {
                 expansion.point_into(i, point);
+                if (std::binary_search(kinds.begin(), kinds.end(), i)) {
+                    json scene = point.scene;  // check() fills in defaults
+                    std::vector<Diagnostic> problems;
+                    schema.check(scene, scene_node, "/scene", problems);
+                    if (!problems.empty()) {
+                        outcomes[k] = {true, true, std::move(problems)};
+                        continue;
+                    }
+                }
                 (void)to_scene(point.scene);
             } catch (const ConfigError& e) {
-                outcomes[i] = {true, e.diagnostics()};
+                outcomes[k] = {true, false, e.diagnostics()};
             }
         }
     };
@@ -117,12 +145,13 @@ void check_points(const Config& config, std::vector<Diagnostic>& out) {
     for (const auto& error : errors)
         if (error) std::rethrow_exception(error);
     std::size_t built = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!outcomes[i].failed) {
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!outcomes[k].failed) {
             ++built;
             continue;
         }
-        const std::vector<Diagnostic>& problems = outcomes[i].diagnostics;
+        const std::size_t i = checked[k];
+        const std::vector<Diagnostic>& problems = outcomes[k].diagnostics;
         const bool alone = std::all_of(problems.begin(), problems.end(),
                                        [](const Diagnostic& d) { return d.point_only; });
         for (const auto& d : problems) {
@@ -131,14 +160,14 @@ void check_points(const Config& config, std::vector<Diagnostic>& out) {
                 if (point_only.empty()) point_only.push_back(key);
                 continue;
             }
-            auto [it, inserted] = seen.emplace(key, Seen{i, 0});
+            auto [it, inserted] = seen.emplace(key, Seen{i, 0, outcomes[k].of_a_kind});
             if (inserted) order.push_back(key);
             else ++it->second.more;
         }
     }
     // Points that fail alone are left to the run, unless no point would run at all.
     if (built == 0 && order.empty() && !point_only.empty()) {
-        seen.emplace(point_only.front(), Seen{0, n - 1});
+        seen.emplace(point_only.front(), Seen{0, n - 1, false});
         order.push_back(point_only.front());
     }
     std::size_t reported = 0;
@@ -150,12 +179,18 @@ void check_points(const Config& config, std::vector<Diagnostic>& out) {
         }
         const Seen& s = seen[key];
         std::string message = key.second;
-        if (!expansion.paths().empty() && s.more + 1 < n) {  // not a problem of every point
+        // Not a problem of every point, or one the schema found on a point standing for its kind
+        // (which says nothing of how many points there are of that kind).
+        if (!expansion.paths().empty() && (s.of_a_kind || s.more + 1 < n)) {
             message += " (at point " + std::to_string(s.first);
             const auto values = expansion.values(s.first);
             for (std::size_t k = 0; k < values.size(); ++k)
                 message += (k == 0 ? ": " : ", ") + expansion.paths()[k] + "=" + describe_value(values[k]);
-            if (s.more > 0) message += "; and " + std::to_string(s.more) + " more points";
+            if (s.of_a_kind) {
+                message += ", and every point that differs from it only in numbers";
+            } else if (s.more > 0) {
+                message += "; and " + std::to_string(s.more) + " more points";
+            }
             message += ")";
         }
         out.push_back({key.first, 0, 0, std::move(message)});

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <set>
 #include <stdexcept>
 
 namespace stringbed::sweeps {
@@ -15,6 +16,38 @@ namespace {
 /// The pointer inside the scene object of a "scene."-prefixed path.
 nlohmann::json::json_pointer scene_pointer(const std::string& path) {
     return nlohmann::json::json_pointer(pointer_of(path.substr(std::string_view("scene.").size())));
+}
+
+/// What a value contributes to the kind of its scene (Expansion::representatives).
+std::string kind_of(const nlohmann::json& value) {
+    if (value.is_number()) return "#";
+    if (value.is_object()) {
+        std::string kind = "{";
+        for (const auto& [key, member] : value.items()) kind += nlohmann::json(key).dump() + ":" + kind_of(member) + ",";
+        return kind + "}";
+    }
+    if (value.is_array()) {
+        std::string kind = "[";
+        for (const auto& member : value) kind += kind_of(member) + ",";
+        return kind + "]";
+    }
+    return value.dump();
+}
+
+/// The first index of each distinct kind among `count` items, kind(k) giving item k's.
+template <class Kind>
+std::vector<std::size_t> first_of_each_kind(std::size_t count, Kind kind) {
+    std::set<std::string> seen;
+    std::vector<std::size_t> first;
+    for (std::size_t k = 0; k < count; ++k)
+        if (seen.insert(kind(k)).second) first.push_back(k);
+    return first;
+}
+
+/// The first index of each kind of value of one axis; a range has numbers only.
+std::vector<std::size_t> first_of_each_kind(const AxisValues& values) {
+    if (values.computed()) return {0};
+    return first_of_each_kind(values.size(), [&values](std::size_t k) { return kind_of(values[k]); });
 }
 
 }  // namespace
@@ -120,6 +153,45 @@ void Expansion::point_into(std::size_t index, Point& reuse) const {
     reuse.values = values(d);
     apply(d, reuse.values, reuse.scene);
     reuse.parameter_hash = fnv1a_hex(reuse.scene.dump());
+}
+
+std::vector<std::size_t> Expansion::representatives(std::size_t limit) const {
+    const std::vector<std::size_t> entries =
+        m_sweep.list.empty() ? std::vector<std::size_t>{0}
+                             : first_of_each_kind(m_sweep.list.size(), [this](std::size_t l) {
+                                   return kind_of(m_sweep.list[l]);
+                               });
+    const std::size_t zip_size = m_sweep.zip.empty() ? 1 : m_sweep.zip.front().values.size();
+    std::vector<std::size_t> zips{0};
+    if (!m_sweep.zip.empty()) {
+        // Zip axes move together: a kind is the kinds of all their values at one index. Only
+        // listed axes can have more than one kind, so only their values are looked at.
+        zips = first_of_each_kind(zip_size, [this](std::size_t z) {
+            std::string kind;
+            for (const auto& axis : m_sweep.zip) kind += (axis.values.computed() ? "#" : kind_of(axis.values[z])) + ";";
+            return kind;
+        });
+    }
+    std::vector<std::vector<std::size_t>> grid;
+    for (const auto& axis : m_sweep.grid) grid.push_back(first_of_each_kind(axis.values));
+
+    std::vector<std::size_t> points;
+    std::vector<std::size_t> at(grid.size(), 0);  // a counter over the grid axes' kinds
+    for (const std::size_t l : entries) {
+        for (const std::size_t z : zips) {
+            std::fill(at.begin(), at.end(), 0);
+            while (points.size() < limit) {
+                std::size_t g = 0;
+                for (std::size_t k = 0; k < grid.size(); ++k) g = g * m_sweep.grid[k].values.size() + grid[k][at[k]];
+                points.push_back((l * zip_size + z) * m_grid_size + g);
+                std::size_t k = grid.size();
+                while (k > 0 && ++at[k - 1] == grid[k - 1].size()) at[--k] = 0;
+                if (k == 0) break;
+            }
+        }
+    }
+    std::sort(points.begin(), points.end());
+    return points;
 }
 
 }  // namespace stringbed::sweeps

@@ -63,6 +63,13 @@ public:
     /// Point and so allocates a few nodes a point instead of the scene's hundred.
     void point_into(std::size_t index, Point& reuse) const;
 
+    /// The first point of each kind of scene the sweep makes, in ascending order: points whose
+    /// swept values differ only in numbers are of one kind (strings, booleans and null count by
+    /// value, objects by their keys, recursively). Checking one point of each kind against the
+    /// schema checks which keys every point has; a range's values are all numbers. At most
+    /// `limit` points, the first kinds in the order of the grid's digits.
+    [[nodiscard]] std::vector<std::size_t> representatives(std::size_t limit) const;
+
 private:
     struct Digits {
         std::size_t list = 0;

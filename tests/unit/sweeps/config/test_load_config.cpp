@@ -144,6 +144,40 @@ TEST_CASE("whole-scene problems of sweep points are found before anything runs")
     CHECK(problems[1].message == "main 8 does not exist: the bed has 7 mains (at point 1: scene.bed.mains=7)");
 }
 
+TEST_CASE("a swept key that a point's shape or load position does not take is refused") {
+    // In the base each of these is an unknown key (the schema's per-shape lists); swept, the
+    // point that sets it is checked by the schema, not built ignoring it.
+    const auto preset = problems_of(R"({"name": "t", "scene": {
+      "bed": {"shape": "preset", "preset": "16x19-100"}, "load": {"at": "centre"}},
+      "sweep": {"grid": [{"path": "scene.bed.mains", "values": [14, 16]}]}})");
+    REQUIRE(preset.size() == 1);
+    CHECK(preset[0].pointer == "/scene/bed/mains");
+    CHECK(preset[0].message == "unknown key \"mains\"; known keys here: preset shape (at point 0: "
+                               "scene.bed.mains=14, and every point that differs from it only in numbers)");
+    const auto at = problems_of(specimen(R"("sweep": {"grid": [{"path": "scene.load.at.x_mm", "values": [10, 20]}]},)"));
+    REQUIRE(at.size() == 1);
+    CHECK(at[0].pointer == "/scene/load/at/x_mm");
+    CHECK(at[0].message.rfind("unknown key \"x_mm\"; known keys here: cross main (at point 0", 0) == 0);
+    // A shape that needs keys the base lacks, first made at point 20000: beyond the first 10,000
+    // points, whose scenes are built, but one of its kind.
+    const auto late = problems_of(specimen(R"("sweep": {"grid": [
+      {"path": "scene.bed.shape", "values": ["rectangle", "superellipse"]},
+      {"path": "scene.mains.tension_N", "from": 100, "to": 300, "count": 20000}]},)"));
+    REQUIRE(late.size() == 2);
+    CHECK(late[0].pointer == "/scene/bed/exponent");
+    CHECK(late[0].message == "required key is missing (at point 20000: scene.bed.shape=\"superellipse\", "
+                             "scene.mains.tension_N=100.0, and every point that differs from it only in numbers)");
+    CHECK(late[1].pointer == "/scene/bed");
+    // A scene the loading did not check (one of a kind beyond the ones it checks) gets the
+    // schema's account from to_scene, not the JSON library's.
+    json scene = load_config(specimen(), "t.json").document.at("scene");
+    scene["bed"]["shape"] = "superellipse";
+    const auto built = scene_problems_of(scene);
+    REQUIRE_FALSE(built.empty());
+    CHECK(built[0].pointer == "/scene/bed/exponent");
+    CHECK(built[0].message == "required key is missing");
+}
+
 TEST_CASE("point problems are reported in point order however the points were shared out") {
     // 4000 points, checked on several threads when the machine has them: mains 6..9 (the fast
     // axis) under 1000 tensions. Points with 6 or 7 mains have no main 8; the first of each is

@@ -140,3 +140,26 @@ TEST_CASE("point_into a reused Point gives what point gives, in any order and ac
         }
     }
 }
+
+TEST_CASE("representatives: the first point of each kind, numbers alike, names and keys apart") {
+    // Grid: method (2 names) x tension (a range: numbers) x load position (two objects of
+    // different keys and one of the same keys as the first). Kinds: 2 methods x 2 key sets.
+    const Expansion e(config_with(R"("sweep": {"grid": [
+      {"path": "scene.solver.method", "values": ["paper", "adaptive"]},
+      {"path": "scene.mains.tension_N", "from": 200, "to": 260, "count": 4},
+      {"path": "scene.load.at", "values": [{"main": 8, "cross": 8}, {"x_mm": 90, "y_mm": 90},
+                                           {"main": 7, "cross": 9}]}]})"));
+    REQUIRE(e.size() == 24);
+    // Index = (method * 4 + tension) * 3 + at; the first of each kind has tension 0 and at 0 or 1.
+    CHECK(e.representatives(100) == std::vector<std::size_t>{0, 1, 12, 13});
+    CHECK(e.representatives(3) == std::vector<std::size_t>{0, 1, 12});
+
+    // List entries count by the keys they set and the kinds of their values; zip by the kinds of
+    // all its axes at one index.
+    const Expansion l(config_with(R"("sweep": {
+      "list": [{"scene.bed.mains": 14}, {"scene.bed.mains": 12}, {"scene.solver.method": "adaptive"}],
+      "zip": [{"path": "scene.friction.mu", "values": [0.1, 0.2, 0.3]},
+              {"path": "scene.solver.tolerance", "values": [1e-3, 1e-4, 1e-5]}]})"));
+    REQUIRE(l.size() == 9);
+    CHECK(l.representatives(100) == std::vector<std::size_t>{0, 6});
+}

@@ -289,6 +289,30 @@ SweepSpec read_sweep(json& document, const Schema& schema, const LoadOptions& op
     return sweep;
 }
 
+namespace {
+
+/// Whether a points.csv column holds numbers (or is empty): not the text columns a run writes,
+/// nor a swept parameter with a value that is not a number (a shape, a method, a load position).
+bool numeric_column(const SweepSpec& sweep, const std::string& column) {
+    static constexpr std::array<std::string_view, 4> text = {"parameter_hash", "status", "message", "plan"};
+    if (std::find(text.begin(), text.end(), column) != text.end()) return false;
+    const auto numbers = [](const AxisValues& values) {
+        if (values.computed()) return true;
+        for (std::size_t k = 0; k < values.size(); ++k)
+            if (!values[k].is_number()) return false;
+        return true;
+    };
+    for (const auto& axis : sweep.zip)
+        if (axis.path == column && !numbers(axis.values)) return false;
+    for (const auto& axis : sweep.grid)
+        if (axis.path == column && !numbers(axis.values)) return false;
+    for (const auto& entry : sweep.list)
+        if (const auto v = entry.find(column); v != entry.end() && !v->is_number()) return false;
+    return true;
+}
+
+}  // namespace
+
 std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep, std::vector<Diagnostic>& out) {
     std::vector<TableSpec> tables;
     if (!document.contains("tables")) return tables;
@@ -327,9 +351,13 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
             if (spec.name == own)
                 out.push_back({where + "/name", 0, 0, "\"" + spec.name + "\" is taken by the file " + spec.name +
                                                           ".csv that a run writes itself"});
-        if (std::find(columns.begin(), columns.end(), spec.value) == columns.end())
+        if (std::find(columns.begin(), columns.end(), spec.value) == columns.end()) {
             out.push_back({where + "/value", 0, 0, "\"" + spec.value + "\" is not a column of points.csv" +
                                                        suggestion(spec.value, columns)});
+        } else if (spec.reduce != "count" && !numeric_column(sweep, spec.value)) {
+            out.push_back({where + "/value", 0, 0, "column \"" + spec.value + "\" holds text, not numbers: reduce \"" +
+                                                       spec.reduce + "\" needs a numeric column (\"count\" counts any)"});
+        }
         check_swept(spec.rows, where + "/rows");
         if (!spec.columns.empty()) {
             check_swept(spec.columns, where + "/columns");

@@ -223,6 +223,21 @@ TEST_CASE("tables: rows and columns must be swept, names unique") {
     CHECK(contains(problem_at(problems, "/tables/2/reduce").message, "\"mean\", \"min\", \"max\", \"sum\", \"count\""));
 }
 
+TEST_CASE("tables: a value must be a numeric column unless the table counts") {
+    const std::string sweep = R"("sweep": {"grid": [{"path": "scene.mains.tension_N", "values": [180, 200]},
+                                                   {"path": "scene.solver.method", "values": ["paper", "adaptive"]}]},)";
+    const auto problems = problems_of(specimen(sweep + R"("tables": [
+      {"name": "a", "value": "status", "rows": "scene.mains.tension_N"},
+      {"name": "b", "value": "scene.solver.method", "rows": "scene.mains.tension_N", "reduce": "max"},
+      {"name": "c", "value": "parameter_hash", "rows": "scene.mains.tension_N", "reduce": "count"},
+      {"name": "d", "value": "scene.mains.tension_N", "rows": "scene.solver.method"}],)"));
+    REQUIRE(problems.size() == 2);
+    CHECK(problem_at(problems, "/tables/0/value").message ==
+          "column \"status\" holds text, not numbers: reduce \"mean\" needs a numeric column (\"count\" counts any)");
+    CHECK(problem_at(problems, "/tables/1/value").message ==
+          "column \"scene.solver.method\" holds text, not numbers: reduce \"max\" needs a numeric column (\"count\" counts any)");
+}
+
 TEST_CASE("Config::hash is FNV-1a 64 of the document's dump") {
     const Config c = load_config(specimen(), "t.json");
     REQUIRE(c.hash.size() == 16);

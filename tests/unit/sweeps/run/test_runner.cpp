@@ -230,9 +230,10 @@ TEST_CASE("a whole run writes the tables write_tables makes from its points.csv"
 
 TEST_CASE("a table that cannot take a row stops the tables, not the run")
 {
-    // "plan" is text: its mean is refused at the first ok row, line 2 of points.csv.
-    const Config config = small_config(
-        {R"(tables=[{"name": "plans", "value": "plan", "rows": "scene.mains.tension_N", "reduce": "mean"}])"});
+    // "plan" is text: its mean is refused at the first ok row, line 2 of points.csv. A config
+    // cannot ask for this table (load_config refuses a text column's mean), so it is made here.
+    Config config = small_config();
+    config.tables.push_back(TableSpec{"plans", "plan", "scene.mains.tension_N", "", "mean"});
     ScratchDir dir;
     const RunSummary summary = run_into(config, dir.path(), 2);
     CHECK_MESSAGE(summary.tables_error.find("points.csv:2: table \"plans\"") != std::string::npos,

@@ -106,6 +106,10 @@ bad_config_writes_nothing)
     [[ ! -e out ]] || fail "a malformed config created the output directory"
     expect_exit 2 "$stringbed" run missing.json --out out
     [[ ! -e out ]] || fail "a missing config created the output directory"
+    # A file without end is refused by its size after 16 MiB, in bounded memory.
+    (ulimit -v 1000000; expect_exit 2 "$stringbed" run /dev/zero --out out)
+    expect_in stderr "/dev/zero: the file has more than 16777216 bytes"
+    [[ ! -e out ]] || fail "an endless config created the output directory"
     ;;
 
 failed_points_exit_1)

@@ -1,11 +1,13 @@
 #include "load.hpp"
 
+#include "sweeps/config/json_text.hpp"
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
+#include <vector>
 
 namespace stringbed::cli {
 
@@ -41,9 +43,22 @@ std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args)
                          (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
             return std::nullopt;
         }
-        std::ostringstream buffer;
-        buffer << in.rdbuf();
-        text = buffer.str();
+        // At most one byte beyond the limit is read: /dev/zero or a pipe that never ends is
+        // refused by its size, not read until memory runs out.
+        constexpr std::size_t limit = sweeps::max_text_bytes;
+        std::vector<char> chunk(1u << 16);
+        while (text.size() <= limit && in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())).gcount() > 0) {
+            text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+        }
+        if (in.bad()) {
+            report_error(args.config_path + ": cannot read the config file");
+            return std::nullopt;
+        }
+        if (text.size() > limit) {
+            std::cerr << args.config_path << ": the file has more than " << limit
+                      << " bytes, the limit (16 MiB) for a config\n";
+            return std::nullopt;
+        }
         source = args.config_path;
     }
     sweeps::LoadOptions options;

@@ -210,7 +210,21 @@ std::string Diagnostic::to_string(std::string_view source) const {
         }
     }
     if (!pointer.empty()) text += (text.empty() ? "" : ": ") + pointer;
-    return text + (text.empty() ? "" : ": ") + message;
+    text += (text.empty() ? "" : ": ") + message;
+    // One line, whatever a key or a path holds: control characters as JSON escapes.
+    std::string line_text;
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte >= 0x20 && byte != 0x7f) {
+            line_text += c;
+            continue;
+        }
+        static constexpr char hex[] = "0123456789abcdef";
+        line_text += "\\u00";
+        line_text += hex[byte >> 4];
+        line_text += hex[byte & 15];
+    }
+    return line_text;
 }
 
 ConfigError::ConfigError(std::string source, std::vector<Diagnostic> diagnostics)

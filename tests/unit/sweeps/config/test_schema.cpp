@@ -204,6 +204,9 @@ TEST_CASE("Diagnostic::to_string prints the parts that are known") {
     CHECK(Diagnostic{"", 0, 0, "bad"}.to_string("f.json") == "f.json: bad");
     CHECK(Diagnostic{"/a", 2, 1, "bad"}.to_string("") == "2:1: /a: bad");
     CHECK(Diagnostic{"/a", 0, 0, "bad"}.to_string("") == "/a: bad");
+    // A key may hold any character: the line stays one line, with no terminal escape in it.
+    CHECK(Diagnostic{"/a\nb\x1b[31m", 1, 2, "unknown key \"a\tb\x7f\""}.to_string("f.json") ==
+          "f.json:1:2: /a\\u000ab\\u001b[31m: unknown key \"a\\u0009b\\u007f\"");
 }
 
 TEST_CASE("allOf with if/then/else: what a shape needs depends on the shape") {

@@ -120,6 +120,8 @@ void normalise_number(json& value, const json& types) {
         if (std::abs(v) < 9.0e18) value = static_cast<std::int64_t>(v);
     } else if (lists("number") && value.is_number_integer()) {
         value = value.get<double>();
+    } else if (value.is_number_float() && value.get<double>() == 0.0) {
+        value = 0.0;  // -0.0 is the same parameter as 0.0: one dump, one hash
     }
 }
 

@@ -166,6 +166,14 @@ TEST_CASE("numbers are normalised so that equal parameters dump alike") {
     CHECK(b.document.at("scene").at("load").at("at").at("main").is_number_integer());
     CHECK(a.document.dump() == b.document.dump());
     CHECK(a.hash == b.hash);
+    // -0.0 and 0.0 are one angle: equal dumps, and a values array holding both repeats a value.
+    const Config plus = load_config(specimen("", R"("at": {"main": 8, "cross": 8}, "angle_deg": 0.0)"), "t.json");
+    const Config minus = load_config(specimen("", R"("at": {"main": 8, "cross": 8}, "angle_deg": -0.0)"), "t.json");
+    CHECK(plus.hash == minus.hash);
+    const auto repeated = problems_of(specimen(R"("sweep": {"grid": [{"path": "scene.load.angle_deg", "values": [0.0, -0.0]}]},)"));
+    REQUIRE(repeated.size() == 1);
+    CHECK(repeated[0].pointer == "/sweep/grid/0/values/1");
+    CHECK(repeated[0].message == "value 0.0 appears twice in this axis");
 }
 
 TEST_CASE("the validator accepts and refuses the same documents as python3-jsonschema") {

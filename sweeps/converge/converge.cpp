@@ -183,8 +183,16 @@ void write_converge(const ConvergeStudy& study, const std::string& title, const 
                         format_number(static_cast<long long>(r.slipped)), format_number(r.error),
                         format_number(r.error_estimate), format_number(static_cast<long long>(r.factorizations)),
                         format_number(r.wall_ms), format_number(r.cpu_ms)});
-    write_file_aside(dir, "converge.csv", csv);
-    write_file_aside(dir, "work-precision.svg", svg_plot(study, title));
+    // Both files are written and synced before either replaces an earlier study's.
+    PartialFile table = write_synced(dir, "converge.csv", csv);
+    try {
+        PartialFile plot = write_synced(dir, "work-precision.svg", svg_plot(study, title));
+        table.publish();
+        plot.publish();
+    } catch (const IoError&) {
+        table.discard();
+        throw;
+    }
 }
 
 }  // namespace stringbed::sweeps

@@ -165,8 +165,13 @@ void write_file_aside(const std::filesystem::path& dir, std::string_view name, s
 PartialFile write_synced(const std::filesystem::path& dir, std::string_view name, std::string_view text)
 {
     PartialFile file = PartialFile::create(dir, name);
-    file.append(text);
-    file.sync();
+    try {
+        file.append(text);
+        file.sync();
+    } catch (const IoError&) {
+        file.discard();  // a full disk leaves no partial file behind
+        throw;
+    }
     return file;
 }
 

@@ -252,6 +252,17 @@ JSON
     expect_exit 2 "$stringbed" converge map.json --out conv
     expect_in stderr "map.json: /scene/load/at: main 1 and cross 1 do not cross inside the frame"
     [[ $(wc -l <stderr) == 1 ]] || fail "one line per problem"
+    # bed runs no sweep, so a sweep above the run's point limit is no reason to refuse it.
+    cat >big.json <<'JSON'
+{ "name": "big", "scene": { "bed": { "shape": "rectangle", "mains": 8, "crosses": 8, "main_spacing_mm": 12.0, "cross_spacing_mm": 12.0 },
+    "load": { "at": { "main": 4, "cross": 4 } } },
+  "sweep": { "grid": [ { "path": "scene.mains.tension_N", "from": 100, "to": 300, "count": 2000 },
+                       { "path": "scene.crosses.tension_N", "from": 100, "to": 300, "count": 2000 } ] } }
+JSON
+    expect_exit 0 "$stringbed" bed big.json --point 3999999 --out big.csv
+    [[ $(grep -c '^main,' big.csv) == 8 ]] || fail "bed.csv of the last point must list 8 mains"
+    expect_exit 2 "$stringbed" run big.json --out big
+    expect_in stderr "more than the limit of 1000000 (--max-points)"
     ;;
 
 *)

@@ -10,7 +10,8 @@ set(fault_cases
   kill.resume_identical
   interrupt.sigint_keeps_rows
   output.unwritable
-  output.full_disk)
+  output.full_disk
+  output.full_disk_aside)
 foreach(case IN LISTS fault_cases)
   add_test(NAME faults.${case}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/faults.py ${case}

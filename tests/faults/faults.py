@@ -406,11 +406,51 @@ def output_full_disk(sweep, work):
     check(failures >= len(sizes) // 2, f"only {failures} of {len(sizes)} sizes ran out of space")
 
 
+def output_full_disk_aside(sweep, work):
+    """bed and converge on a full disk: exit 3, an earlier file unchanged, no partial file left."""
+    need_root()
+    page = 4096
+    scene = {"bed": {"shape": "rectangle", "mains": 400, "crosses": 400,
+                     "main_spacing_mm": 1.0, "cross_spacing_mm": 1.0},
+             "load": {"at": {"main": 4, "cross": 4}, "angle_deg": 30.0}, "friction": {"mu": 0.2}}
+    big = os.path.join(work, "big.json")
+    with open(big, "w") as f:
+        json.dump({"name": "big", "scene": scene}, f)
+    small = os.path.join(work, "small.json")
+    scene["bed"].update(mains=8, crosses=8, main_spacing_mm=12.0, cross_spacing_mm=12.0)
+    with open(small, "w") as f:
+        json.dump({"name": "small", "scene": scene}, f)
+    with Mounts() as mounts:
+        # bed: 400 mains and 400 crosses are about 15 KiB of CSV, on 2 pages of which an
+        # earlier bed.csv holds one.
+        where = os.path.join(work, "bed-disk")
+        mounts.mount(where, f"size={2 * page}")
+        target = os.path.join(where, "bed.csv")
+        with open(target, "w") as f:
+            f.write("earlier\n")
+        result = subprocess.run([sweep.binary, "bed", big, "--out", target], capture_output=True, text=True)
+        check(result.returncode == 3, f"bed: exited {result.returncode}, expected 3: {result.stderr}")
+        one_line_error(result, "No space left on device")
+        with open(target) as f:
+            check(f.read() == "earlier\n", "bed: the earlier bed.csv was changed")
+        check(sorted(os.listdir(where)) == ["bed.csv"], f"bed: left {sorted(os.listdir(where))}")
+        # converge: its table (under 2 KiB) fits on one page, its plot (4 KiB) not beside it.
+        where = os.path.join(work, "converge-disk")
+        mounts.mount(where, f"size={page}")
+        out = os.path.join(where, "study")
+        result = subprocess.run([sweep.binary, "converge", small, "--out", out], capture_output=True, text=True)
+        check(result.returncode == 3, f"converge: exited {result.returncode}, expected 3: {result.stderr}")
+        one_line_error(result, "No space left on device")
+        left = sorted(os.listdir(out)) if os.path.isdir(out) else []
+        check(left == [], f"converge: left {left} (neither file, nor a partial one, should be there)")
+
+
 CASES = {
     "kill.resume_identical": kill_resume_identical,
     "interrupt.sigint_keeps_rows": interrupt_sigint_keeps_rows,
     "output.unwritable": output_unwritable,
     "output.full_disk": output_full_disk,
+    "output.full_disk_aside": output_full_disk_aside,
 }
 
 

@@ -4,12 +4,11 @@
 #include "load.hpp"
 
 #include "sweeps/expand/expand.hpp"
+#include "sweeps/run/partial_file.hpp"
 #include "sweeps/table/csv.hpp"
 
-#include <cerrno>
-#include <cstring>
 #include <exception>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
 
 namespace stringbed::cli {
@@ -43,11 +42,13 @@ int bed_command(const BedArgs& args) {
         std::cout << text;
         return exit_ok;
     }
-    errno = 0;
-    std::ofstream out(args.out, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) {
-        report_error("cannot write " + args.out + (errno != 0 ? std::string(": ") + std::strerror(errno) : ""));
+    // Written aside and renamed, so that a failed write leaves an earlier file as it was.
+    const std::filesystem::path out(args.out);
+    try {
+        sweeps::write_file_aside(out.has_parent_path() ? out.parent_path() : std::filesystem::path("."),
+                                 out.filename().string(), text);
+    } catch (const std::runtime_error& error) {
+        report_error(error.what());
         return exit_io;
     }
     return exit_ok;

@@ -39,6 +39,8 @@ void add_config_options(CLI::App& command, ConfigArgs& args, bool size_limits)
                 },
                 "N >= 1"));
         command.add_flag("--allow-large", args.allow_large, "Run a sweep over --max-points points");
+    } else {
+        args.allow_large = true;  // the command runs no sweep, so no sweep is too large for it
     }
 }
 

@@ -209,6 +209,42 @@ void merge_rows(const fs::path& dir, const std::vector<ShardDir>& shards, const 
     }
 }
 
+/// Refuses to replace `file` (DIR's points.csv, or its partial file, with no merge's manifest
+/// beside it) unless it holds this sweep's rows: an interrupted merge of these shards, or an
+/// unsharded run of the same config, whose rows the merge gives again. Anything else would be
+/// lost.
+void check_replaceable(const fs::path& file, const std::vector<std::string>& header, const Expansion& expansion)
+{
+    const auto refuse = [&file](const std::string& why) {
+        throw MergeError(file.string() + ": " + why +
+                         ", not this sweep's rows; move it away or merge the shards in a folder of their own");
+    };
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        refuse("cannot be read");
+    }
+    CsvReader reader(in);
+    std::vector<std::string> head, first;
+    bool has_first = false;
+    std::string malformed;
+    try {
+        has_first = reader.next(head) && reader.next(first);
+    } catch (const std::runtime_error& error) {
+        malformed = error.what();
+    }
+    if (!malformed.empty()) {
+        refuse("is not CSV (" + malformed + ")");
+    }
+    if (head != header) {
+        refuse("holds another header");
+    }
+    std::size_t point = 0;
+    if (has_first && (first.size() < 2 || !parse_index(first[0], point) || point >= expansion.size() ||
+                      first[1] != expansion.parameter_hash(point))) {
+        refuse("holds rows of another config");
+    }
+}
+
 }  // namespace
 
 MergeSummary merge_shards(const fs::path& dir)
@@ -251,6 +287,14 @@ MergeSummary merge_shards(const fs::path& dir)
         static_cast<std::size_t>(std::find(header.begin(), header.end(), "status") - header.begin());
     const std::size_t plan_column =
         static_cast<std::size_t>(std::find(header.begin(), header.end(), "plan") - header.begin());
+
+    if (!fs::exists(dir / "manifest.json")) {
+        for (const fs::path& file : {dir / "points.csv", partial_path(dir, "points.csv")}) {
+            if (fs::exists(file)) {
+                check_replaceable(file, header, expansion);
+            }
+        }
+    }
 
     MergeSummary summary;
     summary.shards = n;

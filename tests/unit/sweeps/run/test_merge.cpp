@@ -138,6 +138,43 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
         CHECK(message_for(hash) == prefix + "1:1: /config_hash: not a stringbed manifest: missing");
         CHECK(message_for("[]") == prefix + "1:1: not a stringbed manifest: expected an object");
     }
+    SUBCASE("rows of another run beside the shards, with no manifest: kept unless they are this sweep's")
+    {
+        ScratchDir dir;
+        run_shard(config, dir.path(), 0, 2);
+        run_shard(config, dir.path(), 1, 2);
+        // An unsharded run of another config, its manifest gone (interrupted before the rename,
+        // or removed): its points.csv, and the same rows as a partial file.
+        ScratchDir other;
+        {
+            RunOptions options;
+            options.out_dir = other.path();
+            run_sweep(small_config({"scene.friction.mu=0.3"}), options);
+        }
+        const std::string foreign = read_text(other / "points.csv");
+        for (const fs::path& file : {dir / "points.csv", partial_path(dir.path(), "points.csv")}) {
+            CAPTURE(file);
+            std::ofstream(file, std::ios::binary) << foreign;
+            CHECK(merge_error(dir.path()) ==
+                  file.string() + ": holds rows of another config, not this sweep's rows; move it away or "
+                                  "merge the shards in a folder of their own");
+            CHECK(read_text(file) == foreign);
+            std::ofstream(file, std::ios::binary) << "a,b\n";
+            CHECK(merge_error(dir.path()).find(": holds another header, not this sweep's rows") != std::string::npos);
+            fs::remove(file);
+        }
+        // This sweep's rows, cut short (a merge or a run of this config that did not finish): replaced.
+        ScratchDir whole;
+        {
+            RunOptions options;
+            options.out_dir = whole.path();
+            run_sweep(config, options);
+        }
+        const std::string mine = read_text(whole / "points.csv");
+        std::ofstream(partial_path(dir.path(), "points.csv"), std::ios::binary) << mine.substr(0, mine.size() / 2);
+        CHECK(merge_error(dir.path()) == "no error");
+        CHECK(without_timings(dir / "points.csv") == without_timings(whole / "points.csv"));
+    }
     SUBCASE("shards of two configs")
     {
         ScratchDir dir;

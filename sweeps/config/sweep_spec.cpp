@@ -272,7 +272,9 @@ SweepSpec read_sweep(json& document, const Schema& schema, const LoadOptions& op
     if (block.contains("grid")) sweep.grid = read_axes(block["grid"], "/sweep/grid", document, schema, registry, out);
 
     const std::size_t points = point_count(sweep);
-    if (points > options.max_points && !options.allow_large) {
+    // A point's index is a 64-bit count: a sweep that overflows it cannot be numbered, allowed or not.
+    const bool saturated = points == std::numeric_limits<std::size_t>::max();
+    if (saturated || (points > options.max_points && !options.allow_large)) {
         std::string factors;
         const auto factor = [&factors](const std::string& name, std::size_t n) {
             factors += (factors.empty() ? "" : " x ") + name + " " + std::to_string(n);
@@ -280,11 +282,11 @@ SweepSpec read_sweep(json& document, const Schema& schema, const LoadOptions& op
         if (!sweep.list.empty()) factor("list", sweep.list.size());
         if (!sweep.zip.empty()) factor("zip", sweep.zip.front().values.size());
         for (const auto& axis : sweep.grid) factor(axis.path, axis.values.size());
-        const bool saturated = points == std::numeric_limits<std::size_t>::max();
         out.push_back({"/sweep", 0, 0,
-                       "the sweep has " + (saturated ? std::string("too many") : std::to_string(points)) + " points (" +
-                           factors + "), more than the limit of " + std::to_string(options.max_points) +
-                           " (--max-points); --allow-large runs it anyway"});
+                       saturated ? "the sweep has more points (" + factors + ") than a 64-bit index can number"
+                                 : "the sweep has " + std::to_string(points) + " points (" + factors +
+                                       "), more than the limit of " + std::to_string(options.max_points) +
+                                       " (--max-points); --allow-large runs it anyway"});
     }
     return sweep;
 }

@@ -132,6 +132,14 @@ TEST_CASE("a sweep above max_points is refused with its count, unless allowed") 
     o.max_points = 10;
     o.allow_large = true;
     CHECK(problems_of(text, o).empty());
+    // 10^7 x 10^7 x 10^7 points overflow the 64-bit index: refused even when large sweeps are allowed.
+    const auto huge = problems_of(specimen(R"("sweep": {"grid": [
+      {"path": "scene.mains.tension_N", "from": 100, "to": 300, "count": 10000000},
+      {"path": "scene.crosses.tension_N", "from": 100, "to": 300, "count": 10000000},
+      {"path": "scene.friction.mu", "from": 0, "to": 0.3, "count": 10000000}]},)"), o);
+    REQUIRE(huge.size() == 1);
+    CHECK(huge[0].message == "the sweep has more points (scene.mains.tension_N 10000000 x scene.crosses.tension_N "
+                             "10000000 x scene.friction.mu 10000000) than a 64-bit index can number");
 }
 
 TEST_CASE("whole-scene problems of sweep points are found before anything runs") {

@@ -142,11 +142,16 @@ public:
             file.discard();  // a file already published has nothing left to discard
         }
     }
-    PartialFile& add(PartialFile file) { return m_files.emplace_back(std::move(file)); }
+    PartialFile& add(PartialFile file, std::string name)
+    {
+        m_names.push_back(std::move(name));
+        return m_files.emplace_back(std::move(file));
+    }
     /// Syncs every file, then renames them in the order they were added (the manifest last). A
     /// manifest of an earlier merge is removed first, so that a rename that fails midway leaves
-    /// a directory that does not look finished.
-    void publish(const fs::path& dir)
+    /// a directory that does not look finished; then each of `earlier` (the earlier merge's
+    /// files) that this merge does not write, so that none is left beside the new results.
+    void publish(const fs::path& dir, const std::vector<std::string>& earlier)
     {
         for (PartialFile& file : m_files) {
             file.sync();
@@ -156,6 +161,12 @@ public:
         if (error) {
             throw IoError((dir / "manifest.json").string() + ": cannot replace: " + error.message());
         }
+        for (const std::string& name : earlier) {
+            if (std::find(m_names.begin(), m_names.end(), name) == m_names.end() && !fs::remove(dir / name, error) &&
+                error) {
+                throw IoError((dir / name).string() + ": cannot remove an earlier merge's file: " + error.message());
+            }
+        }
         for (PartialFile& file : m_files) {
             file.publish();
         }
@@ -163,6 +174,7 @@ public:
 
 private:
     std::deque<PartialFile> m_files;  // stable references as files are added
+    std::vector<std::string> m_names;  // their final names
 };
 
 /// field.csv or curve.csv: each point's rows come from the shard that owns the point.
@@ -179,7 +191,7 @@ void merge_rows(const fs::path& dir, const std::vector<ShardDir>& shards, const 
         readers.push_back(fs::exists(s.path / name) ? std::make_unique<ShardReader>(s.path / name, header)
                                                     : nullptr);
     }
-    PartialFile& out = staged.add(PartialFile::create(dir, name));
+    PartialFile& out = staged.add(PartialFile::create(dir, name), name);
     out.append(csv_row(header));
     const std::size_t n = shards.size();
     for (std::size_t point = 0; point < total; ++point) {
@@ -252,6 +264,7 @@ MergeSummary merge_shards(const fs::path& dir)
     const std::vector<ShardDir> shards = find_shards(dir);
     const Manifest& first = shards.front().manifest;
 
+    std::vector<std::string> earlier;  // an earlier merge's files in DIR besides its points.csv
     if (fs::exists(dir / "manifest.json")) {
         Manifest existing;
         try {
@@ -261,6 +274,16 @@ MergeSummary merge_shards(const fs::path& dir)
         }
         if (existing.merged_shards == 0) {
             throw MergeError(dir.string() + ": holds an unsharded run's results; merge shards in a folder of their own");
+        }
+        // What the earlier merge wrote; the tables come after it, from its config.
+        earlier = {"field.csv", "curve.csv", "summary.csv"};
+        if (const auto tables = existing.config.find("tables");
+            tables != existing.config.end() && tables->is_array()) {
+            for (const auto& table : *tables) {
+                if (table.is_object() && table.contains("name") && table["name"].is_string()) {
+                    earlier.push_back(table["name"].get<std::string>() + ".csv");
+                }
+            }
         }
     }
 
@@ -308,7 +331,7 @@ MergeSummary merge_shards(const fs::path& dir)
     for (const ShardDir& s : shards) {
         readers.push_back(std::make_unique<ShardReader>(s.path / "points.csv", header));
     }
-    PartialFile& out = staged.add(PartialFile::create(dir, "points.csv"));
+    PartialFile& out = staged.add(PartialFile::create(dir, "points.csv"), "points.csv");
     out.append(csv_row(header));
     for (std::size_t point = 0; point < total; ++point) {
         ShardReader& reader = *readers[point % n];
@@ -356,9 +379,9 @@ MergeSummary merge_shards(const fs::path& dir)
     manifest.failures = summary.failures;
     manifest.merged_shards = n;
     manifest.plans = summary.plans;
-    PartialFile& manifest_file = staged.add(PartialFile::create(dir, "manifest.json"));
+    PartialFile& manifest_file = staged.add(PartialFile::create(dir, "manifest.json"), "manifest.json");
     manifest_file.append(manifest_text(manifest));
-    staged.publish(dir);  // the manifest last
+    staged.publish(dir, earlier);  // the manifest last
 
     summary.config = std::move(config);
     return summary;

@@ -100,6 +100,25 @@ void reopen_unfinished(const fs::path& dir)
     }
 }
 
+/// Whether one of the shard's first `kept` points asks for a field (or, with `field` false, a
+/// curve): a point whose scene builds, with output.field (output.curve) set.
+bool kept_point_requests(const Expansion& expansion, const Shard& shard, std::size_t kept, bool field)
+{
+    Expansion::Point point;
+    for (std::size_t row = 0; row < kept; ++row) {
+        expansion.point_into(shard.point(row), point);
+        try {
+            const Scene scene = to_scene(point.scene);
+            if (field ? scene.output.field : scene.output.curve) {
+                return true;
+            }
+        } catch (const ConfigError&) {
+            // an invalid scene asks for nothing
+        }
+    }
+    return false;
+}
+
 /// A lazily created output file (field.csv, curve.csv): created with its header by the first
 /// point that asks for it.
 struct LazyFile {
@@ -399,6 +418,14 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
                     previous = point;
                     return true;
                 });
+            // Without kept rows, the file is kept (as its header) only if a kept point asked for
+            // it, as an uninterrupted run would have made it: a config edited to ask for no field
+            // leaves none.
+            if (rows.rows == 0 && !kept_point_requests(expansion, shard, next_row, lazy == &field)) {
+                std::error_code ignored;
+                fs::remove(partial_path(dir, lazy->name), ignored);
+                continue;
+            }
             lazy->file = PartialFile::reopen(dir, lazy->name, rows.bytes);
             if (!rows.header_ok) {
                 lazy->file.append(csv_row(lazy->header));

@@ -2,6 +2,7 @@
 #include "sweeps/run/merge.hpp"
 #include "sweeps/run/partial_file.hpp"
 #include "sweeps/run/runner.hpp"
+#include "sweeps/table/aggregate.hpp"
 #include "sweeps/config/json_text.hpp"
 
 #include <doctest/doctest.h>
@@ -83,6 +84,34 @@ TEST_CASE("shards merged equal one run, for several shard counts")
         (void)merge_shards(dir.path());
         CHECK(read_text(dir / "points.csv") == first);
     }
+}
+
+TEST_CASE("a merge over an earlier merge of another config leaves none of the earlier files")
+{
+    // The earlier merge: a field, a curve and a table; the new config asks for none of them.
+    const Config before = small_config({"scene.output.field=true", "scene.output.curve=true",
+        R"(tables=[{"name": "k", "value": "stiffness_N_per_mm", "rows": "scene.mains.tension_N"}])"});
+    const Config after = small_config({"scene.output.field=false", "scene.output.curve=false"});
+    ScratchDir dir;
+    run_shard(before, dir.path(), 0, 2);
+    run_shard(before, dir.path(), 1, 2);
+    (void)merge_shards(dir.path());
+    write_tables(before, dir / "points.csv", dir.path());
+    REQUIRE(fs::exists(dir / "field.csv"));
+    REQUIRE(fs::exists(dir / "k.csv"));
+    for (const char* shard : {"shard-0-of-2", "shard-1-of-2"}) fs::remove_all(dir / shard);
+    run_shard(after, dir.path(), 0, 2);
+    run_shard(after, dir.path(), 1, 2);
+    (void)merge_shards(dir.path());
+    for (const char* name : {"field.csv", "curve.csv", "k.csv", "summary.csv"}) {
+        CAPTURE(name);
+        CHECK_FALSE(fs::exists(dir / name));  // summary.csv comes back with write_tables
+    }
+    ScratchDir whole;
+    RunOptions options;
+    options.out_dir = whole.path();
+    run_sweep(after, options);
+    CHECK(without_timings(dir / "points.csv") == without_timings(whole / "points.csv"));
 }
 
 TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")

@@ -166,6 +166,23 @@ TEST_CASE("resume keeps only the rows that match the expansion")
         run_into(other, fresh.path(), 2);
         check_same_results(fresh.path(), dir.path());
     }
+    SUBCASE("a partial of a config that asked for a field and a curve, resumed by one that asks for neither")
+    {
+        const Config plain = small_config({"scene.output.field=false", "scene.output.curve=false"});
+        ScratchDir fresh;
+        run_into(plain, fresh.path(), 2);
+        REQUIRE_FALSE(fs::exists(fresh / "field.csv"));
+        ScratchDir dir;
+        write(partial_path(dir.path(), "points.csv"), cut(points, 10, 0));
+        write(partial_path(dir.path(), "field.csv"), cut_after_point(read_text(whole / "field.csv"), 9, 0));
+        write(partial_path(dir.path(), "curve.csv"), cut_after_point(read_text(whole / "curve.csv"), 9, 0));
+        const RunSummary resumed = run_into(plain, dir.path(), 2, true);
+        CHECK(resumed.resumed_points == 0);
+        CHECK_FALSE(fs::exists(dir / "field.csv"));
+        CHECK_FALSE(fs::exists(dir / "curve.csv"));
+        CHECK_FALSE(fs::exists(partial_path(dir.path(), "field.csv")));
+        CHECK(without_timings(dir / "points.csv") == without_timings(fresh / "points.csv"));
+    }
     SUBCASE("finished files without a manifest (a crash between the renames) are rescanned")
     {
         ScratchDir dir;

@@ -35,6 +35,9 @@ std::string parameter_cell(const nlohmann::json& value)
     if (value.is_number_float()) {
         return format_number(value.get<double>());
     }
+    if (value.is_null()) {
+        return {};  // a list path that the point's entry does not set and the base has not
+    }
     return value.dump();
 }
 

@@ -67,7 +67,7 @@ inline constexpr std::array<std::string_view, 4> run_file_stems{"points", "summa
 }
 
 /// A swept value as a cell: strings unquoted, numbers via format_number, booleans true/false,
-/// anything else as its compact JSON dump.
+/// null (no value) empty, anything else as its compact JSON dump.
 [[nodiscard]] std::string parameter_cell(const nlohmann::json& value);
 
 /// What points.csv reports of a point's scene besides its swept values.

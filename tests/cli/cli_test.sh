@@ -190,25 +190,29 @@ disk_full_midway)
 
 interrupt_and_resume)
     long_sweep
-    "$stringbed" run long.json --out cut --jobs 2 >cut.out 2>cut.err &
+    # An output folder with a space and a quote: the printed resume command must still run.
+    cut="cut q'x"
+    "$stringbed" run long.json --out "$cut" --jobs 2 >cut.out 2>cut.err &
     pid=$!
     for _ in $(seq 200); do  # until some rows are written (at most 10 s)
-        [[ -e cut/.points.csv.partial && $(wc -l <cut/.points.csv.partial) -gt 20 ]] && break
+        [[ -e $cut/.points.csv.partial && $(wc -l <"$cut/.points.csv.partial") -gt 20 ]] && break
         sleep 0.05
     done
     kill -INT $pid
     rc=0; wait $pid || rc=$?
     [[ $rc == 130 ]] || { cat cut.err >&2; fail "interrupted run exited $rc, expected 130"; }
     expect_in cut.err "--resume"
-    [[ -e cut/.points.csv.partial && ! -e cut/points.csv && ! -e cut/manifest.json ]] ||
+    [[ -e $cut/.points.csv.partial && ! -e $cut/points.csv && ! -e $cut/manifest.json ]] ||
         fail "an interrupted run must leave only the partial files"
-    kept=$(($(wc -l <cut/.points.csv.partial) - 1))
+    kept=$(($(wc -l <"$cut/.points.csv.partial") - 1))
     [[ $kept -lt 505 ]] || fail "the run finished before the signal"
-    # Tear the last row as a crash would, then resume.
-    truncate -s -7 cut/.points.csv.partial
-    expect_exit 0 "$stringbed" run long.json --out cut --jobs 2 --resume
+    # Tear the last row as a crash would, then resume with the command the run printed.
+    truncate -s -7 "$cut/.points.csv.partial"
+    hint=$(sed -n 's/^stringbed: continue with: //p' cut.err)
+    [[ -n $hint ]] || { cat cut.err >&2; fail "no 'continue with:' line"; }
+    eval "$hint" >resume.out 2>&1 || { cat resume.out >&2; fail "the printed resume command failed: $hint"; }
     expect_exit 0 "$stringbed" run long.json --out whole --jobs 2
-    same_results cut whole
+    same_results "$cut" whole
     ;;
 
 shard_and_merge)

@@ -55,6 +55,22 @@ private:
     struct sigaction m_old_term {};
 };
 
+/// `word` as the shell reads it back: as it is when it holds only characters the shell leaves
+/// alone, else in single quotes (a single quote inside as '\'').
+std::string shell_word(const std::string& word)
+{
+    const bool plain = !word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                                "0123456789_-+./:=,@%") == std::string::npos;
+    if (plain) {
+        return word;
+    }
+    std::string quoted = "'";
+    for (const char c : word) {
+        quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    }
+    return quoted + "'";
+}
+
 std::string resume_hint(const std::vector<std::string>& command_line, const std::filesystem::path& out)
 {
     std::string hint;
@@ -63,10 +79,10 @@ std::string resume_hint(const std::vector<std::string>& command_line, const std:
     for (const std::string& word : command_line) {
         has_out = has_out || word == "--out" || word.rfind("--out=", 0) == 0;
         has_resume = has_resume || word == "--resume";
-        hint += (hint.empty() ? "" : " ") + word;
+        hint += (hint.empty() ? "" : " ") + shell_word(word);
     }
     if (!has_out) {
-        hint += " --out " + out.string();
+        hint += " --out " + shell_word(out.string());
     }
     if (!has_resume) {
         hint += " --resume";

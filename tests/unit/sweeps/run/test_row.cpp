@@ -43,6 +43,7 @@ TEST_CASE("parameter cells: strings bare, numbers shortest round-trip")
     CHECK(parameter_cell(nlohmann::json("adaptive")) == "adaptive");
     CHECK(parameter_cell(nlohmann::json(true)) == "true");
     CHECK(parameter_cell(nlohmann::json::array({1, 2})) == "[1,2]");
+    CHECK(parameter_cell(nlohmann::json()).empty());  // no value: a list path an entry leaves unset
 }
 
 TEST_CASE("a failed point keeps status, message and plan; its numeric cells are empty")

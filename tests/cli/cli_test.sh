@@ -69,6 +69,13 @@ version_and_plan)
     expect_in stdout "estimated run time:"
     expect_exit 2 "$stringbed"
     expect_exit 2 "$stringbed" run --jobs 0
+    [[ $(wc -l <"$work/stderr") == 1 ]] || fail "a bad option is one line of stderr"
+    expect_in stderr "stringbed: --jobs: Value 0 not in range 1 to 4096"
+    expect_exit 2 "$stringbed" frob
+    expect_in stderr 'stringbed: unknown command "frob"; the commands are run, merge, plan, compare, bed, converge'
+    # A negative count is refused, not read as the largest unsigned value.
+    expect_exit 2 "$stringbed" bed --point -1
+    expect_in stderr "stringbed: --point: expected a count (0 or more), got '-1'"
     ;;
 
 run_default)

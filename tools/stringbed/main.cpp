@@ -11,6 +11,7 @@
 // The options and files are described in docs/running.md.
 
 #include "commands.hpp"
+#include "load.hpp"
 
 #include "sweeps/run/manifest.hpp"
 
@@ -22,6 +23,18 @@
 namespace {
 
 using namespace stringbed::cli;
+
+/// A count given as digits only: CLI11 would read "-1" into an unsigned as its largest value.
+CLI::Validator count_check()
+{
+    return CLI::Validator(
+        [](std::string& value) {
+            return !value.empty() && value.find_first_not_of("0123456789") == std::string::npos
+                       ? std::string()
+                       : "expected a count (0 or more), got '" + value + "'";
+        },
+        "N >= 0");
+}
 
 void add_config_options(CLI::App& command, ConfigArgs& args, bool size_limits)
 {
@@ -78,12 +91,14 @@ int main(int argc, char** argv)
         ->allow_extra_args(false);
     compare_cmd->add_option("--atol", compare.atol, "Absolute tolerance: X, or COLUMN=X (repeatable)")
         ->allow_extra_args(false);
-    compare_cmd->add_option("--max-reported", compare.max_reported, "Difference lines printed");
+    compare_cmd->add_option("--max-reported", compare.max_reported, "Difference lines printed")
+        ->check(count_check());
 
     BedArgs bed;
     CLI::App* bed_cmd = app.add_subcommand("bed", "Write where one point's strings lie, as CSV (for plots)");
     add_config_options(*bed_cmd, bed.config, false);
-    bed_cmd->add_option("--point", bed.point, "Sweep point whose scene is written (default 0)");
+    bed_cmd->add_option("--point", bed.point, "Sweep point whose scene is written (default 0)")
+        ->check(count_check());
     bed_cmd->add_option("--out", bed.out, "Output file (default: stdout)");
 
     ConvergeArgs converge;
@@ -92,11 +107,29 @@ int main(int argc, char** argv)
     add_config_options(*converge_cmd, converge.config, false);
     converge_cmd->add_option("--out", converge.out_dir, "Output directory (default: results/runs/<config name>-converge)");
 
+    // A first word that is neither an option nor a command: name the commands.
+    if (argc > 1 && argv[1][0] != '-') {
+        const std::string word = argv[1];
+        std::string commands;
+        bool known = false;
+        for (const CLI::App* command : app.get_subcommands({})) {
+            commands += (commands.empty() ? "" : ", ") + command->get_name();
+            known = known || command->get_name() == word;
+        }
+        if (!known) {
+            report_error("unknown command \"" + word + "\"; the commands are " + commands + " (stringbed --help)");
+            return exit_usage;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
-        const int code = app.exit(error);
-        return code == 0 ? exit_ok : exit_usage;
+        if (error.get_exit_code() == 0) {  // --help, --version: what CLI11 prints for them
+            return app.exit(error) == 0 ? exit_ok : exit_usage;
+        }
+        // One line, as every other error of the tool.
+        report_error(std::string(error.what()) + " (stringbed --help)");
+        return exit_usage;
     }
 
     if (run_cmd->parsed()) {

@@ -67,6 +67,13 @@ version_and_plan)
     expect_in stdout "points: 4"
     expect_in stdout "scene.mains.tension_N  4 values: 150, 200, 250, 300"
     expect_in stdout "estimated run time:"
+    # A point far slower than the calibration waits for (hours): plan gives a lower bound in
+    # about 3 s instead of running it.
+    expect_exit 0 timeout 30 "$stringbed" plan --set scene.bed.mains=400 --set scene.bed.crosses=400 \
+        --set scene.bed.main_spacing_mm=1 --set scene.bed.cross_spacing_mm=1 --set scene.load.angle_deg=30 \
+        --set scene.solver.increments=1000000 --set 'scene.load.at={"x_mm": 200, "y_mm": 200}'
+    expect_in stdout "calibration: 0 points done; point 0 still running after 3 s"
+    expect_in stdout "estimated run time: more than"
     expect_exit 2 "$stringbed"
     expect_exit 2 "$stringbed" run --jobs 0
     [[ $(wc -l <"$work/stderr") == 1 ]] || fail "a bad option is one line of stderr"

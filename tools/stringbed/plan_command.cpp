@@ -9,9 +9,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 namespace stringbed::cli {
 namespace {
@@ -86,33 +90,65 @@ int plan_command(const PlanArgs& args)
         std::cout << '\n';
     }
 
-    // Calibration: the first points, one at a time, up to 5 points or about a second.
+    // Calibration: the first points, one at a time, up to 5 points or about a second, on a thread
+    // of their own, so that a point that takes far longer than that does not hold the plan up.
+    struct Calibration {
+        std::mutex mutex;
+        std::condition_variable changed;
+        std::size_t done = 0;
+        std::size_t failed = 0;
+        double total_ms = 0.0;
+        bool finished = false;
+    } calibration;
     const auto start = std::chrono::steady_clock::now();
-    std::size_t calibrated = 0;
-    std::size_t failed = 0;
-    double total_ms = 0.0;
-    while (calibrated < std::min<std::size_t>(points, 5)) {
-        const sweeps::PointRecord record = sweeps::evaluate_point(expansion, calibrated);
-        total_ms += record.wall_ms;
-        failed += record.ok() ? 0 : 1;
-        ++calibrated;
-        if (std::chrono::steady_clock::now() - start > std::chrono::seconds(1)) {
-            break;
+    std::thread worker([&calibration, &expansion, points, start] {
+        for (std::size_t i = 0; i < std::min<std::size_t>(points, 5); ++i) {
+            const sweeps::PointRecord record = sweeps::evaluate_point(expansion, i);
+            const std::lock_guard<std::mutex> lock(calibration.mutex);
+            calibration.total_ms += record.wall_ms;
+            calibration.failed += record.ok() ? 0 : 1;
+            ++calibration.done;
+            if (std::chrono::steady_clock::now() - start > std::chrono::seconds(1)) {
+                break;
+            }
         }
-    }
+        const std::lock_guard<std::mutex> lock(calibration.mutex);
+        calibration.finished = true;
+        calibration.changed.notify_all();
+    });
+    constexpr auto patience = std::chrono::seconds(3);
+    std::unique_lock<std::mutex> lock(calibration.mutex);
+    const bool finished =
+        calibration.changed.wait_until(lock, start + patience, [&calibration] { return calibration.finished; });
     const unsigned jobs = args.jobs > 0 ? args.jobs : static_cast<unsigned>(tbb::info::default_concurrency());
-    if (calibrated > 0) {
-        const double per_point_ms = total_ms / static_cast<double>(calibrated);
-        const double estimate_s =
-            per_point_ms * static_cast<double>(points) / 1000.0 / static_cast<double>(jobs);
-        std::ostringstream line;
-        line << "calibration: " << calibrated << " points, " << per_point_ms << " ms per point";
-        if (failed > 0) {
-            line << " (" << failed << " failed)";
+    std::ostringstream out;
+    const std::size_t done = calibration.done;
+    // A point still running counts as the time it has taken so far: the estimate is then a
+    // lower bound.
+    const double running_ms =
+        finished ? 0.0 : std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() -
+                             calibration.total_ms;
+    const double per_point_ms = (calibration.total_ms + running_ms) / static_cast<double>(done + (finished ? 0 : 1));
+    // Each thread runs whole points: the busiest runs ceil(points / jobs) of them.
+    const double estimate_s = per_point_ms * static_cast<double>((points + jobs - 1) / jobs) / 1000.0;
+    if (finished) {
+        out << "calibration: " << done << " points, " << per_point_ms << " ms per point";
+        if (calibration.failed > 0) {
+            out << " (" << calibration.failed << " failed)";
         }
-        std::cout << line.str() << '\n'
-                  << "estimated run time: " << duration_text(estimate_s) << " with " << jobs << " threads\n";
+        out << '\n' << "estimated run time: " << duration_text(estimate_s) << " with " << jobs << " threads\n";
+    } else {
+        out << "calibration: " << done << " points done; point " << done << " still running after "
+            << duration_text(std::chrono::duration<double>(patience).count()) << '\n'
+            << "estimated run time: more than " << duration_text(estimate_s) << " with " << jobs << " threads\n";
     }
+    std::cout << out.str() << std::flush;
+    if (!finished) {
+        // The point cannot be stopped midway: end the process without waiting for it.
+        std::_Exit(exit_ok);
+    }
+    lock.unlock();
+    worker.join();
     return exit_ok;
 }
 

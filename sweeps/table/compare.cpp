@@ -219,8 +219,10 @@ std::optional<std::unordered_map<std::string, std::size_t>> point_index(const Ta
 }
 
 void compare_tables(const std::string& label, const Table& a, const Table& b,
-                    const CompareOptions& options, Report& report)
+                    const CompareOptions& options, Report& report, std::set<std::string>& seen)
 {
+    seen.insert(a.header.begin(), a.header.end());
+    seen.insert(b.header.begin(), b.header.end());
     struct Column {
         std::string name;
         std::size_t in_a;
@@ -382,6 +384,7 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
     Report report(out, options.max_reported);
     std::size_t files = 0;
     std::set<std::string> differing_files;
+    std::set<std::string> seen;  // every column of the compared files
     try {
         std::error_code error;
         const bool dir_a = std::filesystem::is_directory(a, error);
@@ -413,7 +416,7 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
                 } else {
                     ++files;
                     compare_tables(name, read_table(a / name), read_table(b / name), options,
-                                   report);
+                                   report, seen);
                 }
                 if (report.count() != before) {
                     differing_files.insert(name);
@@ -421,7 +424,16 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
             }
         } else {
             files = 1;
-            compare_tables(a.filename().string(), read_table(a), read_table(b), options, report);
+            compare_tables(a.filename().string(), read_table(a), read_table(b), options, report, seen);
+        }
+        // A tolerance for a column that no compared file has is a typo, not a looser check.
+        for (const auto* given : {&options.column_rtol, &options.column_atol}) {
+            for (const auto& [column, _] : *given) {
+                if (seen.count(column) == 0) {
+                    throw Unreadable(std::string(given == &options.column_rtol ? "--rtol " : "--atol ") + column +
+                                     "=...: no compared file has a column " + column);
+                }
+            }
         }
     } catch (const std::exception& error) {
         report.finish_list();

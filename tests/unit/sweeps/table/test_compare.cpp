@@ -102,6 +102,13 @@ TEST_CASE("compare: tolerance options, default and per column")
     CHECK_THROWS_AS(options.set_atol("x=inf"), std::invalid_argument);
     CHECK_THROWS_AS(options.set_atol("=1"), std::invalid_argument);
     CHECK_THROWS_AS(options.set_atol("x="), std::invalid_argument);
+
+    // A column neither file has: a typo, refused rather than a check that does nothing.
+    options = {};
+    options.set_rtol("z=0.5");
+    outcome = compare_texts(a, b, options);
+    CHECK(outcome.code == compare_unreadable);
+    CHECK_MESSAGE(contains(outcome.text, "error: --rtol z=...: no compared file has a column z"), outcome.text);
 }
 
 TEST_CASE("compare: integer columns compare exactly, whatever the tolerance")

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <exception>
 #include <map>
+#include <regex>
 #include <set>
 #include <thread>
 
@@ -50,9 +51,17 @@ std::string apply_set(json& document, const std::string& set, const Schema& sche
     const std::string path = set.substr(0, equals);
     const std::string text = set.substr(equals + 1);
     if (schema.node_at(path) == nullptr) return fail("unknown path \"" + path + "\"" + suggestion(path, schema.paths()));
-    std::vector<Diagnostic> ignored;
-    const auto parsed = parse_json_text(text, ignored);
-    const json value = parsed ? *parsed : json(text);  // not JSON: the text itself, a string
+    std::vector<Diagnostic> not_json;
+    const auto parsed = parse_json_text(text, not_json);
+    // Not JSON: the text itself, a string (--set scene.bed.preset=16x19-100), unless it was
+    // meant as JSON: an object, an array, a quoted string or a number the parser refused.
+    const std::size_t first = text.find_first_not_of(" \t");
+    const bool meant_as_json =
+        first != std::string::npos &&
+        (std::string_view("{[\"").find(text[first]) != std::string_view::npos ||
+         std::regex_match(text, std::regex(R"(\s*-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?\s*)")));
+    if (!parsed && meant_as_json && !not_json.empty()) return fail("the value is not valid JSON: " + not_json.front().message);
+    const json value = parsed ? *parsed : json(text);
     if (!document.is_object()) return fail("the document is not an object");
     json* node = &document;
     const auto parts = split_path(path);

@@ -36,6 +36,14 @@ CLI::Validator count_check()
         "N >= 0");
 }
 
+/// A path given as an empty string would mean the default one: refused instead.
+CLI::Validator non_empty_check()
+{
+    return CLI::Validator(
+        [](std::string& value) { return value.empty() ? std::string("expected a directory, got an empty string") : std::string(); },
+        "DIR");
+}
+
 void add_config_options(CLI::App& command, ConfigArgs& args, bool size_limits)
 {
     command.add_option("CONFIG", args.config_path, "JSON config (default: the embedded paper specimen)");
@@ -68,7 +76,8 @@ int main(int argc, char** argv)
     RunArgs run;
     CLI::App* run_cmd = app.add_subcommand("run", "Run a sweep into an output directory");
     add_config_options(*run_cmd, run.config, true);
-    run_cmd->add_option("--out", run.out_dir, "Output directory (default: results/runs/<config name>)");
+    run_cmd->add_option("--out", run.out_dir, "Output directory (default: results/runs/<config name>)")
+        ->check(non_empty_check());
     run_cmd->add_option("--jobs", run.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1u, 4096u));
     run_cmd->add_flag("--resume", run.resume, "Continue an interrupted run in --out");
     run_cmd->add_option("--shard", run.shard, "Run shard K of N (K/N, 0 <= K < N) or the Slurm array task (slurm)");
@@ -105,7 +114,8 @@ int main(int argc, char** argv)
     CLI::App* converge_cmd =
         app.add_subcommand("converge", "Measure stiffness error against run time for the base scene");
     add_config_options(*converge_cmd, converge.config, false);
-    converge_cmd->add_option("--out", converge.out_dir, "Output directory (default: results/runs/<config name>-converge)");
+    converge_cmd->add_option("--out", converge.out_dir, "Output directory (default: results/runs/<config name>-converge)")
+        ->check(non_empty_check());
 
     // A first word that is neither an option nor a command: name the commands.
     if (argc > 1 && argv[1][0] != '-') {

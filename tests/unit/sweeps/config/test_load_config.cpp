@@ -22,6 +22,20 @@ TEST_CASE("--set: values parsed as JSON, else taken as strings, applied before v
     // An object the file omits is created.
     o.sets = {"scene.friction.mu=0.1"};
     CHECK(load_config(specimen(), "t.json", o).document.at("scene").at("friction").at("mu") == 0.1);
+    // A value meant as JSON (an object, an array, a quoted string, a number) that does not parse
+    // says why, instead of becoming a string; a word that merely starts with a digit is a string.
+    o.sets = {R"(scene.load.at={"main": 4, "main": 5})", "scene.load.force_N=1e400", "scene.load.at=[1"};
+    const auto problems = problems_of(specimen(), o);
+    REQUIRE(problems.size() == 3);
+    CHECK(problems[0].message == R"(--set scene.load.at={"main": 4, "main": 5}: the value is not valid JSON: )"
+                                 "the key appears twice in its object; keep one");
+    CHECK(problems[1].message ==
+          "--set scene.load.force_N=1e400: the value is not valid JSON: number 1e400 is beyond the range of a double");
+    CHECK(problems[2].message.rfind("--set scene.load.at=[1: the value is not valid JSON: invalid JSON: ", 0) == 0);
+    o.sets = {"scene.bed.shape=preset", "scene.bed.preset=16x19-100"};
+    const auto preset = load_config(R"({"name": "t", "scene": {"bed": {"shape": "rectangle"}, "load": {"at": "centre"}}})",
+                                    "t.json", o);
+    CHECK(preset.document.at("scene").at("bed").at("preset") == "16x19-100");
 }
 
 TEST_CASE("--set: an unknown path suggests the nearest, a bad value is checked like the file") {

@@ -120,8 +120,13 @@ bad_config_writes_nothing)
     [[ ! -e out ]] || fail "a malformed config created the output directory"
     expect_exit 2 "$stringbed" run missing.json --out out
     [[ ! -e out ]] || fail "a missing config created the output directory"
-    # A file without end is refused by its size after 16 MiB, in bounded memory.
-    (ulimit -v 1000000; expect_exit 2 "$stringbed" run /dev/zero --out out)
+    # A file without end is refused by its size after 16 MiB, in bounded memory (1 GB of address
+    # space; not under a sanitizer, whose shadow memory needs far more).
+    if [[ -z ${ASAN_OPTIONS:-}${TSAN_OPTIONS:-} ]]; then
+        (ulimit -v 1000000; expect_exit 2 "$stringbed" run /dev/zero --out out)
+    else
+        expect_exit 2 "$stringbed" run /dev/zero --out out
+    fi
     expect_in stderr "/dev/zero: the file has more than 16777216 bytes"
     [[ ! -e out ]] || fail "an endless config created the output directory"
     ;;

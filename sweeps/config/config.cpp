@@ -24,8 +24,8 @@ using nlohmann::json;
 /// has its first points checked here and the rest when they run.
 constexpr std::size_t points_checked = 10000;
 
-/// Kinds of point (Expansion::representatives) checked against the whole schema; a sweep of more
-/// kinds has the rest checked by the schema when they run.
+/// Kinds of point (Expansion::representatives) checked against the whole schema; in a sweep of
+/// more kinds, the rest are checked only as far as building their scenes shows.
 constexpr std::size_t kinds_checked = 10000;
 
 /// Distinct whole-scene problems reported before the rest are summarised.
@@ -51,6 +51,7 @@ std::string apply_set(json& document, const std::string& set, const Schema& sche
     const std::string path = set.substr(0, equals);
     const std::string text = set.substr(equals + 1);
     if (schema.node_at(path) == nullptr) return fail("unknown path \"" + path + "\"" + suggestion(path, schema.paths()));
+    static const std::regex json_number(R"(\s*-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?\s*)");
     std::vector<Diagnostic> not_json;
     const auto parsed = parse_json_text(text, not_json);
     // Not JSON: the text itself, a string (--set scene.bed.preset=16x19-100), unless it was
@@ -59,8 +60,12 @@ std::string apply_set(json& document, const std::string& set, const Schema& sche
     const bool meant_as_json =
         first != std::string::npos &&
         (std::string_view("{[\"").find(text[first]) != std::string_view::npos ||
-         std::regex_match(text, std::regex(R"(\s*-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?\s*)")));
-    if (!parsed && meant_as_json && !not_json.empty()) return fail("the value is not valid JSON: " + not_json.front().message);
+         std::regex_match(text, json_number));
+    if (!parsed && meant_as_json && !not_json.empty()) {
+        std::string why = not_json.front().message;
+        if (why.rfind("invalid JSON: ", 0) == 0) why.erase(0, std::string_view("invalid JSON: ").size());
+        return fail("the value is not valid JSON: " + why);
+    }
     const json value = parsed ? *parsed : json(text);
     if (!document.is_object()) return fail("the document is not an object");
     json* node = &document;
@@ -220,20 +225,30 @@ std::string Diagnostic::to_string(std::string_view source) const {
     }
     if (!pointer.empty()) text += (text.empty() ? "" : ": ") + pointer;
     text += (text.empty() ? "" : ": ") + message;
-    // One line, whatever a key or a path holds: control characters as JSON escapes.
-    std::string line_text;
-    for (const char c : text) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (byte >= 0x20 && byte != 0x7f) {
-            line_text += c;
-            continue;
+    return one_line(text);
+}
+
+std::string one_line(std::string_view text) {
+    std::string line;
+    line.reserve(text.size());
+    static constexpr char hex[] = "0123456789abcdef";
+    const auto escape = [&line](unsigned code) {
+        line += "\\u00";
+        line += hex[code >> 4];
+        line += hex[code & 15];
+    };
+    for (std::size_t k = 0; k < text.size(); ++k) {
+        const auto byte = static_cast<unsigned char>(text[k]);
+        if (byte < 0x20 || byte == 0x7f) {
+            escape(byte);
+        } else if (byte == 0xc2 && k + 1 < text.size() && static_cast<unsigned char>(text[k + 1]) >= 0x80 &&
+                   static_cast<unsigned char>(text[k + 1]) <= 0x9f) {
+            escape(static_cast<unsigned char>(text[++k]));  // U+0080..U+009F, the C1 controls
+        } else {
+            line += text[k];
         }
-        static constexpr char hex[] = "0123456789abcdef";
-        line_text += "\\u00";
-        line_text += hex[byte >> 4];
-        line_text += hex[byte & 15];
     }
-    return line_text;
+    return line;
 }
 
 ConfigError::ConfigError(std::string source, std::vector<Diagnostic> diagnostics)

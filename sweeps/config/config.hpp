@@ -35,6 +35,10 @@ struct Diagnostic {
     [[nodiscard]] std::string to_string(std::string_view source) const;
 };
 
+/// `text` with every control character (C0, DEL and C1) as a \u00XX escape: one line, with no
+/// terminal escape in it, whatever a key, a path or an argument held.
+[[nodiscard]] std::string one_line(std::string_view text);
+
 /// Thrown when a config has one or more problems; carries all of them.
 class ConfigError : public std::runtime_error {
 public:

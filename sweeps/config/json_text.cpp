@@ -66,8 +66,8 @@ Diagnostic at(std::string_view text, std::size_t offset, std::string message) {
 }
 
 /// Everything the parser must not see, found in one pass over the text.
-std::optional<Diagnostic> prescan(std::string_view text) {
-    if (text.size() > max_text_bytes) {
+std::optional<Diagnostic> prescan(std::string_view text, bool limit_size) {
+    if (limit_size && text.size() > max_text_bytes) {
         return Diagnostic{"", 0, 0,
                           "the file has " + std::to_string(text.size()) +
                               " bytes, more than the limit of " + std::to_string(max_text_bytes) +
@@ -267,8 +267,9 @@ TextPosition position_of(std::string_view text, std::size_t offset) {
     return p;
 }
 
-std::optional<nlohmann::json> parse_json_text(std::string_view text, std::vector<Diagnostic>& out) {
-    if (auto refused = prescan(text)) {
+std::optional<nlohmann::json> parse_json_text(std::string_view text, std::vector<Diagnostic>& out,
+                                             TextLimit limit) {
+    if (auto refused = prescan(text, limit == TextLimit::config)) {
         out.push_back(std::move(*refused));
         return std::nullopt;
     }

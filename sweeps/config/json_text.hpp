@@ -30,8 +30,13 @@ TextPosition position_of(std::string_view text, std::size_t offset);
 /// goes further than the text (a key the text omits), of the deepest value on its way.
 std::size_t locate(std::string_view text, std::string_view pointer);
 
+/// Whether a text is held to max_text_bytes: a config is; a file the tool wrote itself (a
+/// manifest, which holds the config with every default filled in) is not.
+enum class TextLimit { config, none };
+
 /// Parses `text`. On failure appends one Diagnostic (with line and column) to `out` and returns
 /// nothing. A duplicated key in an object is also a failure (the parser would keep only one).
-std::optional<nlohmann::json> parse_json_text(std::string_view text, std::vector<Diagnostic>& out);
+std::optional<nlohmann::json> parse_json_text(std::string_view text, std::vector<Diagnostic>& out,
+                                             TextLimit limit = TextLimit::config);
 
 }  // namespace stringbed::sweeps

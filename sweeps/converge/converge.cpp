@@ -183,14 +183,17 @@ void write_converge(const ConvergeStudy& study, const std::string& title, const 
                         format_number(static_cast<long long>(r.slipped)), format_number(r.error),
                         format_number(r.error_estimate), format_number(static_cast<long long>(r.factorizations)),
                         format_number(r.wall_ms), format_number(r.cpu_ms)});
-    // Both files are written and synced before either replaces an earlier study's.
+    // Both files are written and synced before either replaces an earlier study's; whatever
+    // fails, no partial file is left (discarding a published file does nothing).
     PartialFile table = write_synced(dir, "converge.csv", csv);
+    PartialFile plot;
     try {
-        PartialFile plot = write_synced(dir, "work-precision.svg", svg_plot(study, title));
+        plot = write_synced(dir, "work-precision.svg", svg_plot(study, title));
         table.publish();
         plot.publish();
-    } catch (const IoError&) {
+    } catch (...) {
         table.discard();
+        plot.discard();
         throw;
     }
 }

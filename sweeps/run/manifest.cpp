@@ -83,7 +83,7 @@ public:
     const nlohmann::json& document() const { return m_document; }
 
 private:
-    const std::filesystem::path& m_file;
+    std::filesystem::path m_file;
     std::string m_text;
     nlohmann::json m_document;
 };
@@ -109,7 +109,7 @@ Manifest read_manifest(const std::filesystem::path& file)
     buffer << in.rdbuf();
     std::string text = std::move(buffer).str();
     std::vector<Diagnostic> problems;
-    std::optional<nlohmann::json> parsed = parse_json_text(text, problems);
+    std::optional<nlohmann::json> parsed = parse_json_text(text, problems, TextLimit::none);
     if (!parsed) {
         Diagnostic d = problems.front();
         d.message = "not a stringbed manifest: " + d.message;

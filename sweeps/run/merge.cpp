@@ -12,6 +12,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <regex>
 #include <vector>
 
 namespace stringbed::sweeps {
@@ -224,7 +225,8 @@ void merge_rows(const fs::path& dir, const std::vector<ShardDir>& shards, const 
 /// Refuses to replace `file` (DIR's points.csv, or its partial file, with no merge's manifest
 /// beside it) unless it holds this sweep's rows: an interrupted merge of these shards, or an
 /// unsharded run of the same config, whose rows the merge gives again. Anything else would be
-/// lost.
+/// lost. Such a file holds points 0, 1, 2, ... in order (a torn last line aside); the parameter
+/// hashes of its first and last rows must be this config's.
 void check_replaceable(const fs::path& file, const std::vector<std::string>& header, const Expansion& expansion)
 {
     const auto refuse = [&file](const std::string& why) {
@@ -236,24 +238,38 @@ void check_replaceable(const fs::path& file, const std::vector<std::string>& hea
         refuse("cannot be read");
     }
     CsvReader reader(in);
-    std::vector<std::string> head, first;
-    bool has_first = false;
+    std::vector<std::string> fields;
+    std::vector<std::string> first, last;
+    std::size_t rows = 0;
     std::string malformed;
+    bool header_ok = false;
     try {
-        has_first = reader.next(head) && reader.next(first);
+        header_ok = reader.next(fields) && fields == header;
+        while (header_ok && reader.next(fields) && !reader.last_unterminated()) {
+            std::size_t point = 0;
+            if (fields.size() != header.size() || !parse_index(fields[0], point) || point != rows ||
+                point >= expansion.size()) {
+                refuse("holds rows of another sweep (line " + std::to_string(reader.line()) + ")");
+            }
+            (rows == 0 ? first : last) = fields;
+            ++rows;
+        }
+    } catch (const MergeError&) {
+        throw;
     } catch (const std::runtime_error& error) {
         malformed = error.what();
     }
     if (!malformed.empty()) {
         refuse("is not CSV (" + malformed + ")");
     }
-    if (head != header) {
+    if (!header_ok) {
         refuse("holds another header");
     }
-    std::size_t point = 0;
-    if (has_first && (first.size() < 2 || !parse_index(first[0], point) || point >= expansion.size() ||
-                      first[1] != expansion.parameter_hash(point))) {
-        refuse("holds rows of another config");
+    for (const std::vector<std::string>* row : {&first, &last}) {
+        std::size_t point = 0;
+        if (!row->empty() && parse_index((*row)[0], point) && (*row)[1] != expansion.parameter_hash(point)) {
+            refuse("holds rows of another config");
+        }
     }
 }
 
@@ -279,8 +295,12 @@ MergeSummary merge_shards(const fs::path& dir)
         earlier = {"field.csv", "curve.csv", "summary.csv"};
         if (const auto tables = existing.config.find("tables");
             tables != existing.config.end() && tables->is_array()) {
+            // Only names a config may give (a file name of letters, digits, _ . -): a manifest
+            // edited by hand must not make the merge remove a file elsewhere.
+            static const std::regex file_name("[A-Za-z0-9][A-Za-z0-9_.-]*");
             for (const auto& table : *tables) {
-                if (table.is_object() && table.contains("name") && table["name"].is_string()) {
+                if (table.is_object() && table.contains("name") && table["name"].is_string() &&
+                    std::regex_match(table["name"].get<std::string>(), file_name)) {
                     earlier.push_back(table["name"].get<std::string>() + ".csv");
                 }
             }

@@ -159,7 +159,13 @@ void PartialFile::discard() noexcept
 
 void write_file_aside(const std::filesystem::path& dir, std::string_view name, std::string_view text)
 {
-    write_synced(dir, name, text).publish();
+    PartialFile file = write_synced(dir, name, text);
+    try {
+        file.publish();
+    } catch (...) {
+        file.discard();  // a rename that failed leaves no partial file behind
+        throw;
+    }
 }
 
 PartialFile write_synced(const std::filesystem::path& dir, std::string_view name, std::string_view text)
@@ -168,7 +174,7 @@ PartialFile write_synced(const std::filesystem::path& dir, std::string_view name
     try {
         file.append(text);
         file.sync();
-    } catch (const IoError&) {
+    } catch (...) {
         file.discard();  // a full disk leaves no partial file behind
         throw;
     }

@@ -105,8 +105,15 @@ void reopen_unfinished(const fs::path& dir)
 bool kept_point_requests(const Expansion& expansion, const Shard& shard, std::size_t kept, bool field)
 {
     Expansion::Point point;
+    const char* key = field ? "field" : "curve";
     for (std::size_t row = 0; row < kept; ++row) {
         expansion.point_into(shard.point(row), point);
+        // The checked document has every default: a point that does not ask needs no scene.
+        const auto output = point.scene.find("output");
+        if (output != point.scene.end() && output->is_object() && output->contains(key) &&
+            (*output)[key] == false) {
+            continue;
+        }
         try {
             const Scene scene = to_scene(point.scene);
             if (field ? scene.output.field : scene.output.curve) {

@@ -218,11 +218,42 @@ std::optional<std::unordered_map<std::string, std::size_t>> point_index(const Ta
     return index;
 }
 
-void compare_tables(const std::string& label, const Table& a, const Table& b,
-                    const CompareOptions& options, Report& report, std::set<std::string>& seen)
+/// The first record of a CSV file: its header (none when it cannot be read; read_table says why).
+std::vector<std::string> header_of(const std::filesystem::path& path)
 {
-    seen.insert(a.header.begin(), a.header.end());
-    seen.insert(b.header.begin(), b.header.end());
+    std::ifstream in(path, std::ios::binary);
+    std::vector<std::string> header;
+    try {
+        CsvReader reader(in);
+        reader.next(header);
+    } catch (const std::runtime_error&) {
+        header.clear();
+    }
+    return header;
+}
+
+/// Refuses a tolerance for a column that none of `files` has: a typo, not a looser check. Before
+/// anything is compared, so that no difference is printed first.
+void check_tolerance_columns(const CompareOptions& options, const std::vector<std::filesystem::path>& files)
+{
+    std::set<std::string> columns;
+    for (const auto& file : files) {
+        const auto header = header_of(file);
+        columns.insert(header.begin(), header.end());
+    }
+    for (const auto* given : {&options.column_rtol, &options.column_atol}) {
+        for (const auto& [column, _] : *given) {
+            if (columns.count(column) == 0) {
+                throw Unreadable(std::string(given == &options.column_rtol ? "--rtol " : "--atol ") + column +
+                                 "=...: no compared file has a column " + column);
+            }
+        }
+    }
+}
+
+void compare_tables(const std::string& label, const Table& a, const Table& b,
+                    const CompareOptions& options, Report& report)
+{
     struct Column {
         std::string name;
         std::size_t in_a;
@@ -384,7 +415,6 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
     Report report(out, options.max_reported);
     std::size_t files = 0;
     std::set<std::string> differing_files;
-    std::set<std::string> seen;  // every column of the compared files
     try {
         std::error_code error;
         const bool dir_a = std::filesystem::is_directory(a, error);
@@ -407,6 +437,10 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
             std::vector<std::string> names;
             std::set_union(names_a.begin(), names_a.end(), names_b.begin(), names_b.end(),
                            std::back_inserter(names));
+            std::vector<std::filesystem::path> all;
+            for (const auto& name : names_a) all.push_back(a / name);
+            for (const auto& name : names_b) all.push_back(b / name);
+            check_tolerance_columns(options, all);
             for (const auto& name : names) {
                 const bool in_a = std::binary_search(names_a.begin(), names_a.end(), name);
                 const bool in_b = std::binary_search(names_b.begin(), names_b.end(), name);
@@ -416,7 +450,7 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
                 } else {
                     ++files;
                     compare_tables(name, read_table(a / name), read_table(b / name), options,
-                                   report, seen);
+                                   report);
                 }
                 if (report.count() != before) {
                     differing_files.insert(name);
@@ -424,17 +458,10 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
             }
         } else {
             files = 1;
-            compare_tables(a.filename().string(), read_table(a), read_table(b), options, report, seen);
+            check_tolerance_columns(options, {a, b});
+            compare_tables(a.filename().string(), read_table(a), read_table(b), options, report);
         }
-        // A tolerance for a column that no compared file has is a typo, not a looser check.
-        for (const auto* given : {&options.column_rtol, &options.column_atol}) {
-            for (const auto& [column, _] : *given) {
-                if (seen.count(column) == 0) {
-                    throw Unreadable(std::string(given == &options.column_rtol ? "--rtol " : "--atol ") + column +
-                                     "=...: no compared file has a column " + column);
-                }
-            }
-        }
+
     } catch (const std::exception& error) {
         report.finish_list();
         out << "error: " << error.what() << '\n';

@@ -9,6 +9,7 @@
 
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 namespace stringbed::cli {
@@ -42,8 +43,25 @@ int bed_command(const BedArgs& args) {
         std::cout << text;
         return exit_ok;
     }
-    // Written aside and renamed, so that a failed write leaves an earlier file as it was.
     const std::filesystem::path out(args.out);
+    if (!out.has_filename()) {
+        report_error("--out " + args.out + ": expected a file name, got a folder");
+        return exit_usage;
+    }
+    std::error_code ignored;
+    const std::filesystem::file_status status = std::filesystem::symlink_status(out, ignored);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+        // A link, a pipe or a device (/dev/stdout) is written through, not replaced.
+        std::ofstream through(out, std::ios::binary);
+        through << text;
+        if (!through.flush()) {
+            report_error("cannot write " + args.out);
+            return exit_io;
+        }
+        return exit_ok;
+    }
+    // A regular file (or none) is written aside and renamed, so that a failed write leaves an
+    // earlier file as it was.
     try {
         sweeps::write_file_aside(out.has_parent_path() ? out.parent_path() : std::filesystem::path("."),
                                  out.filename().string(), text);

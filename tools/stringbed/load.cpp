@@ -2,6 +2,8 @@
 
 #include "sweeps/config/json_text.hpp"
 
+#include <algorithm>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -11,7 +13,7 @@
 
 namespace stringbed::cli {
 
-void report_error(const std::string& message) { std::cerr << "stringbed: " << message << '\n'; }
+void report_error(const std::string& message) { std::cerr << "stringbed: " << sweeps::one_line(message) << '\n'; }
 
 void report_scene_error(const sweeps::Config& config, std::optional<std::size_t> point,
                         const sweeps::ConfigError& error)
@@ -47,7 +49,9 @@ std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args)
         // refused by its size, not read until memory runs out.
         constexpr std::size_t limit = sweeps::max_text_bytes;
         std::vector<char> chunk(1u << 16);
-        while (text.size() <= limit && in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())).gcount() > 0) {
+        while (text.size() <= limit &&
+               in.read(chunk.data(), static_cast<std::streamsize>(std::min(chunk.size(), limit + 1 - text.size())))
+                       .gcount() > 0) {
             text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
         }
         if (in.bad()) {

@@ -130,7 +130,7 @@ int plan_command(const PlanArgs& args)
                              calibration.total_ms;
     const double per_point_ms = (calibration.total_ms + running_ms) / static_cast<double>(done + (finished ? 0 : 1));
     // Each thread runs whole points: the busiest runs ceil(points / jobs) of them.
-    const double estimate_s = per_point_ms * static_cast<double>((points + jobs - 1) / jobs) / 1000.0;
+    const double estimate_s = per_point_ms * static_cast<double>(points / jobs + (points % jobs != 0)) / 1000.0;
     if (finished) {
         out << "calibration: " << done << " points, " << per_point_ms << " ms per point";
         if (calibration.failed > 0) {
@@ -144,7 +144,8 @@ int plan_command(const PlanArgs& args)
     }
     std::cout << out.str() << std::flush;
     if (!finished) {
-        // The point cannot be stopped midway: end the process without waiting for it.
+        // The point cannot be stopped midway, and returning would destroy `expansion` and
+        // `calibration` under the thread that still uses them: end the process here.
         std::_Exit(exit_ok);
     }
     lock.unlock();

@@ -6,10 +6,11 @@
 #include "sweeps/run/runner.hpp"
 #include "sweeps/table/aggregate.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <csignal>
+#include <cstdio>
 #include <iostream>
 #include <stdexcept>
 
@@ -56,7 +57,8 @@ private:
 };
 
 /// `word` as the shell reads it back: as it is when it holds only characters the shell leaves
-/// alone, else in single quotes (a single quote inside as '\'').
+/// alone; in single quotes (a single quote inside as '\'') when it holds no control character;
+/// else as $'...' with escapes, so that the hint stays one line.
 std::string shell_word(const std::string& word)
 {
     const bool plain = !word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
@@ -64,9 +66,29 @@ std::string shell_word(const std::string& word)
     if (plain) {
         return word;
     }
-    std::string quoted = "'";
+    const bool controls = std::any_of(word.begin(), word.end(), [](char c) {
+        return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    });
+    if (!controls) {
+        std::string quoted = "'";
+        for (const char c : word) {
+            quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        }
+        return quoted + "'";
+    }
+    std::string quoted = "$'";
     for (const char c : word) {
-        quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        const auto byte = static_cast<unsigned char>(c);
+        if (c == '\'' || c == '\\') {
+            quoted += '\\';
+            quoted += c;
+        } else if (byte < 0x20 || byte == 0x7f) {
+            char escape[8];
+            std::snprintf(escape, sizeof escape, "\\x%02x", byte);
+            quoted += escape;
+        } else {
+            quoted += c;
+        }
     }
     return quoted + "'";
 }

@@ -215,6 +215,8 @@ TEST_CASE("Diagnostic::to_string prints the parts that are known") {
     // A key may hold any character: the line stays one line, with no terminal escape in it.
     CHECK(Diagnostic{"/a\nb\x1b[31m", 1, 2, "unknown key \"a\tb\x7f\""}.to_string("f.json") ==
           "f.json:1:2: /a\\u000ab\\u001b[31m: unknown key \"a\\u0009b\\u007f\"");
+    // C1 controls (U+0080..U+009F, two bytes in UTF-8) likewise; other characters stay.
+    CHECK(one_line("a\xc2\x9b" "31m \xc3\xa9") == "a\\u009b31m \xc3\xa9");
 }
 
 TEST_CASE("allOf with if/then/else: what a shape needs depends on the shape") {

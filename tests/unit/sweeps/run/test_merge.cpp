@@ -1,4 +1,5 @@
 #include "run_fixture.hpp"
+#include "sweeps/run/manifest.hpp"
 #include "sweeps/run/merge.hpp"
 #include "sweeps/run/partial_file.hpp"
 #include "sweeps/run/runner.hpp"
@@ -114,6 +115,20 @@ TEST_CASE("a merge over an earlier merge of another config leaves none of the ea
     CHECK(without_timings(dir / "points.csv") == without_timings(whole / "points.csv"));
 }
 
+TEST_CASE("a manifest above the 16 MiB limit of a config reads back")
+{
+    // The manifest holds the whole checked config: a config near the limit makes one beyond it.
+    Manifest written;
+    written.config = nlohmann::json::object({{"name", "big"}, {"padding", std::string(17u << 20, 'x')}});
+    written.config_name = "big";
+    written.plans["z-linear"] = 3;
+    ScratchDir dir;
+    std::ofstream(dir / "manifest.json", std::ios::binary) << manifest_text(written);
+    const Manifest read = read_manifest(dir / "manifest.json");
+    CHECK(read.config == written.config);
+    CHECK(read.plans == written.plans);
+}
+
 TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
 {
     const Config config = small_config();
@@ -200,6 +215,18 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
             run_sweep(config, options);
         }
         const std::string mine = read_text(whole / "points.csv");
+        // This sweep's first row but not its last (another count of the same axes): kept.
+        std::string other_end = mine;
+        const std::size_t last_row = other_end.rfind('\n', other_end.size() - 2) + 1;
+        const std::size_t hash_at = other_end.find(',', last_row) + 1;
+        other_end.replace(hash_at, 16, "0000000000000000");
+        std::ofstream(dir / "points.csv", std::ios::binary) << other_end;
+        CHECK(merge_error(dir.path()).find("points.csv: holds rows of another config") != std::string::npos);
+        // A row beyond the sweep's points.
+        std::ofstream(dir / "points.csv", std::ios::binary) << mine << "18" << mine.substr(mine.find('\n') + 2);
+        CHECK(merge_error(dir.path()).find("points.csv: holds rows of another sweep (line 20)") != std::string::npos);
+        fs::remove(dir / "points.csv");
+        // This sweep's rows, torn in the middle of a row: replaced.
         std::ofstream(partial_path(dir.path(), "points.csv"), std::ios::binary) << mine.substr(0, mine.size() / 2);
         CHECK(merge_error(dir.path()) == "no error");
         CHECK(without_timings(dir / "points.csv") == without_timings(whole / "points.csv"));

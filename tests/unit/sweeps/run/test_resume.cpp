@@ -183,6 +183,20 @@ TEST_CASE("resume keeps only the rows that match the expansion")
         CHECK_FALSE(fs::exists(partial_path(dir.path(), "field.csv")));
         CHECK(without_timings(dir / "points.csv") == without_timings(fresh / "points.csv"));
     }
+    SUBCASE("a header-only field beside kept points that ask for none is dropped")
+    {
+        const Config plain = small_config({"scene.output.field=false", "scene.output.curve=false"});
+        ScratchDir fresh;
+        run_into(plain, fresh.path(), 2);
+        ScratchDir dir;
+        write(partial_path(dir.path(), "points.csv"), cut(read_text(fresh / "points.csv"), 10, 0));
+        write(partial_path(dir.path(), "field.csv"), cut(read_text(whole / "field.csv"), 0, 0));
+        const RunSummary resumed = run_into(plain, dir.path(), 2, true);
+        CHECK(resumed.resumed_points == 10);
+        CHECK_FALSE(fs::exists(dir / "field.csv"));
+        CHECK_FALSE(fs::exists(partial_path(dir.path(), "field.csv")));
+        CHECK(without_timings(dir / "points.csv") == without_timings(fresh / "points.csv"));
+    }
     SUBCASE("finished files without a manifest (a crash between the renames) are rescanned")
     {
         ScratchDir dir;

@@ -83,6 +83,34 @@ std::string apply_set(json& document, const std::string& set, const Schema& sche
     return pointer + "/" + escape_token(parts.back());
 }
 
+/// The place in the config of what sets the value at `pointer` (a pointer into a point's document)
+/// of point `index`: the point's list entry, a zip axis or a grid axis whose path is that value,
+/// lies inside it or holds it; failing that, one that sets a value beside it (a swept shape, for
+/// a key that shape requires). Empty when the sweep sets none of these.
+std::string sweep_source(const Config& config, std::size_t points, std::size_t index, const std::string& pointer) {
+    const auto under = [](const std::string& a, const std::string& b) {
+        return a.size() > b.size() && a.compare(0, b.size(), b) == 0 && a[b.size()] == '/';
+    };
+    const std::string parent = pointer.substr(0, pointer.rfind('/'));
+    const SweepSpec& sweep = config.sweep;
+    for (const bool beside : {false, true}) {
+        const auto related = [&](const std::string& path) {
+            const std::string p = pointer_of(path);
+            return beside ? under(p, parent) : pointer == p || under(pointer, p) || under(p, pointer);
+        };
+        if (!sweep.list.empty()) {
+            const std::size_t entry = index / (points / sweep.list.size());
+            for (const auto& [path, _] : sweep.list[entry].items())
+                if (related(path)) return "/sweep/list/" + std::to_string(entry) + "/" + escape_token(path);
+        }
+        for (std::size_t k = 0; k < sweep.zip.size(); ++k)
+            if (related(sweep.zip[k].path)) return "/sweep/zip/" + std::to_string(k) + "/path";
+        for (std::size_t k = 0; k < sweep.grid.size(); ++k)
+            if (related(sweep.grid[k].path)) return "/sweep/grid/" + std::to_string(k) + "/path";
+    }
+    return {};
+}
+
 /// Builds the scenes of the first points, and checks one point of each kind the sweep makes
 /// (Expansion::representatives) against the whole schema: a swept key that the point's bed shape
 /// or load position does not take (scene.bed.mains on a preset) is refused there, as it is in
@@ -207,7 +235,9 @@ void check_points(const Config& config, std::vector<Diagnostic>& out) {
             }
             message += ")";
         }
-        out.push_back({key.first, 0, 0, std::move(message)});
+        Diagnostic d{key.first, 0, 0, std::move(message)};
+        if (s.of_a_kind) d.source_pointer = sweep_source(config, expansion.size(), s.first, key.first);
+        out.push_back(std::move(d));
     }
 }
 
@@ -302,7 +332,8 @@ Config load_config(std::string_view text, std::string_view source, const LoadOpt
                 d.message += " (from --set)";
             } else if (d.line == 0) {
                 // Where the value (or, for a key the text omits, its nearest enclosing value) is.
-                const TextPosition at = position_of(text, locate(text, d.pointer));
+                const TextPosition at =
+                    position_of(text, locate(text, d.source_pointer.empty() ? d.pointer : d.source_pointer));
                 d.line = at.line;
                 d.column = at.column;
             }

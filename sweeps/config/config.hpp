@@ -30,6 +30,9 @@ struct Diagnostic {
     bool point_only = false;
     /// A problem of a --set argument itself (its syntax, its path): it has no place in the text.
     bool in_set_argument = false;
+    /// Where in the text the problem comes from when that is not at `pointer`: the sweep's axis
+    /// or list entry that set a point's value. Empty: at `pointer`.
+    std::string source_pointer{};
 
     /// "SOURCE:LINE:COLUMN: POINTER: MESSAGE" (the parts that are known), one line.
     [[nodiscard]] std::string to_string(std::string_view source) const;

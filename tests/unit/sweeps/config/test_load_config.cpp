@@ -190,6 +190,10 @@ TEST_CASE("a swept key that a point's shape or load position does not take is re
     CHECK(late[0].message == "required key is missing (at point 20000: scene.bed.shape=\"superellipse\", "
                              "scene.mains.tension_N=100.0, and every point that differs from it only in numbers)");
     CHECK(late[1].pointer == "/scene/bed");
+    // Each is located at the axis that sets the shape (line 4 of the text), not in the base.
+    CHECK(late[0].line == 4);
+    CHECK(late[1].line == 4);
+    CHECK(preset[0].line == 3);
     // A scene the loading did not check (one of a kind beyond the ones it checks) gets the
     // schema's account from to_scene, not the JSON library's.
     json scene = load_config(specimen(), "t.json").document.at("scene");

@@ -8,6 +8,7 @@
 #include "row.hpp"
 
 #include <algorithm>
+#include <array>
 #include <deque>
 #include <fstream>
 #include <memory>
@@ -222,6 +223,17 @@ void merge_rows(const fs::path& dir, const std::vector<ShardDir>& shards, const 
     }
 }
 
+/// Whether `status` is one a run writes in points.csv: a Status's name, or "error" for a point
+/// whose evaluation threw.
+bool is_run_status(const std::string& status)
+{
+    static constexpr std::array<Status, 7> all = {Status::ok,           Status::invalid_scene, Status::collapsed_segment,
+                                                  Status::singular,     Status::not_converged, Status::ill_conditioned,
+                                                  Status::non_finite};
+    return status == "error" ||
+           std::any_of(all.begin(), all.end(), [&status](Status s) { return status == to_string(s); });
+}
+
 /// Refuses to replace `file` (DIR's points.csv, or its partial file, with no merge's manifest
 /// beside it) unless it holds this sweep's rows: an interrupted merge of these shards, or an
 /// unsharded run of the same config, whose rows the merge gives again. Anything else would be
@@ -371,6 +383,10 @@ MergeSummary merge_shards(const fs::path& dir)
         if (row[1] != expansion.parameter_hash(point)) {
             throw MergeError(where + ": point " + std::to_string(point) + " has parameter_hash " + row[1] +
                              ", the config gives " + expansion.parameter_hash(point));
+        }
+        if (!is_run_status(row[status_column])) {
+            throw MergeError(where + ": point " + std::to_string(point) + " has status \"" + row[status_column] +
+                             "\", not one a run writes");
         }
         out.append(csv_row(row));
         summary.failures += row[status_column] == "ok" ? 0 : 1;

@@ -276,6 +276,25 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
         CHECK(merge_error(dir.path()).find("point 2 has parameter_hash 0123456789abcdef") != std::string::npos);
         CHECK(only_shards(dir.path()));
     }
+    SUBCASE("a row with a status no run writes")
+    {
+        ScratchDir dir;
+        run_shard(config, dir.path(), 0, 2);
+        run_shard(config, dir.path(), 1, 2);
+        const fs::path file = dir / "shard-1-of-2" / "points.csv";
+        auto records = read_records(file);
+        const auto status = static_cast<std::size_t>(
+            std::find(records[0].begin(), records[0].end(), "status") - records[0].begin());
+        records[1][status] = "bad";  // point 1: the shard's first row
+        std::string text;
+        for (const auto& r : records) {
+            text += csv_row(r);
+        }
+        std::ofstream(file, std::ios::binary) << text;
+        CHECK(merge_error(dir.path()).find("line 2: point 1 has status \"bad\", not one a run writes") !=
+              std::string::npos);
+        CHECK(only_shards(dir.path()));
+    }
     SUBCASE("no shards at all")
     {
         ScratchDir dir;

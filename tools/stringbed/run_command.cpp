@@ -187,7 +187,7 @@ int run_command(const RunArgs& args)
         return std::to_string(n) + " " + one + (n == 1 ? "" : "s");
     };
     std::cout << (summary.already_complete ? "already complete: " : "wrote ")
-              << (summary.dir / "points.csv").string() << ": " << count(summary.points, "point") << ", "
+              << sweeps::one_line((summary.dir / "points.csv").string()) << ": " << count(summary.points, "point") << ", "
               << summary.failures << " failed";
     if (summary.resumed_points > 0 && !summary.already_complete) {
         std::cout << " (" << summary.resumed_points << " kept from the interrupted run)";
@@ -220,7 +220,7 @@ int merge_command(const std::string& dir)
         return code;
     }
     std::cout << "merged " << summary.shards << " shards into "
-              << (std::filesystem::path(dir) / "points.csv").string() << ": " << summary.points
+              << sweeps::one_line((std::filesystem::path(dir) / "points.csv").string()) << ": " << summary.points
               << " points, " << summary.failures << " failed\n";
     return summary.failures > 0 ? exit_points_failed : exit_ok;
 }

@@ -35,6 +35,16 @@ std::string merge_error(const fs::path& dir)
     return "no error";
 }
 
+/// Writes `records` (header first) as a CSV file.
+void write_records(const fs::path& file, const std::vector<std::vector<std::string>>& records)
+{
+    std::string text;
+    for (const auto& r : records) {
+        text += csv_row(r);
+    }
+    std::ofstream(file, std::ios::binary) << text;
+}
+
 /// Whether `dir` holds its shard folders and nothing else: no merged file, final or partial.
 bool only_shards(const fs::path& dir)
 {
@@ -268,11 +278,7 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
         const fs::path file = dir / "shard-0-of-2" / "points.csv";
         auto records = read_records(file);
         records[2][1] = "0123456789abcdef";
-        std::string text;
-        for (const auto& r : records) {
-            text += csv_row(r);
-        }
-        std::ofstream(file, std::ios::binary) << text;
+        write_records(file, records);
         CHECK(merge_error(dir.path()).find("point 2 has parameter_hash 0123456789abcdef") != std::string::npos);
         CHECK(only_shards(dir.path()));
     }
@@ -286,11 +292,7 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
         const auto status = static_cast<std::size_t>(
             std::find(records[0].begin(), records[0].end(), "status") - records[0].begin());
         records[1][status] = "bad";  // point 1: the shard's first row
-        std::string text;
-        for (const auto& r : records) {
-            text += csv_row(r);
-        }
-        std::ofstream(file, std::ios::binary) << text;
+        write_records(file, records);
         CHECK(merge_error(dir.path()).find("line 2: point 1 has status \"bad\", not one a run writes") !=
               std::string::npos);
         CHECK(only_shards(dir.path()));

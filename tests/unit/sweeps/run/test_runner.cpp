@@ -196,7 +196,13 @@ TEST_CASE("points run concurrently, at most --jobs at a time")
         int seen = most.load();
         while (now > seen && !most.compare_exchange_weak(seen, now)) {
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(15));  // waits, needs no core
+        // Waits, needing no core, until a second point is running too (or 1 s has passed): a
+        // runner that runs points one at a time never gets there, one that runs them together
+        // does however busy the machine is.
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+        while (most.load() < 2 && std::chrono::steady_clock::now() < until) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
         --in_flight;
         return simulate(scene);
     };

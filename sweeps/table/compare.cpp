@@ -191,12 +191,17 @@ bool cells_equal(const std::string& a, const std::string& b, Kind kind, double r
     if (!std::isfinite(*x) || !std::isfinite(*y)) {
         return *x == *y;  // inf equals only inf: a tolerance scaled by an infinity would pass anything
     }
-    const double difference = std::abs(*x - *y);
     const double scale = std::max(std::abs(*x), std::abs(*y));
-    if (difference <= atol + rtol * scale) {
+    if (scale == 0.0) {
+        return true;  // 0 and -0
+    }
+    // |a - b| <= atol + rtol * scale, with both sides divided by scale: the difference of two
+    // numbers near the largest double does not overflow (1e308 against -1e308 differ by 2).
+    const double relative_difference = std::abs(*x / scale - *y / scale);
+    if (relative_difference <= atol / scale + rtol) {
         return true;
     }
-    relative = scientific(scale > 0.0 ? difference / scale : difference);
+    relative = scientific(relative_difference);
     return false;
 }
 

@@ -71,6 +71,10 @@ TEST_CASE("compare: |a - b| <= atol + rtol * max(|a|, |b|) at its boundary")
     CHECK_MESSAGE(contains(outcome.text, "points.csv: point=0: v: 2 vs 2.5 (relative difference 2.00e-01)"),
                   outcome.text);
     CHECK_MESSAGE(contains(outcome.text, "different: 1 difference in 1 file"), outcome.text);
+    // Near the largest double the difference itself would overflow: 1e308 - (-1e308).
+    const auto far = compare_texts(file("1e+308"), file("-1e+308"));
+    CHECK_MESSAGE(contains(far.text, "v: 1e+308 vs -1e+308 (relative difference 2.00e+00)"), far.text);
+    CHECK(compare_texts(file("1.7976931348623157e+308"), file("1.7976931348623155e+308")).code == compare_equal);
 }
 
 TEST_CASE("compare: tolerance options, default and per column")

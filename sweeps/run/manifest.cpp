@@ -4,6 +4,7 @@
 #pragma GCC diagnostic ignored "-Warray-bounds"
 #include "manifest.hpp"
 
+#include "../config/dotted_path.hpp"
 #include "../config/json_text.hpp"
 
 #include <chrono>
@@ -88,15 +89,6 @@ private:
     nlohmann::json m_document;
 };
 
-/// A key as one JSON pointer reference token (RFC 6901: "~" as "~0", "/" as "~1").
-std::string pointer_token(const std::string& key) {
-    std::string token;
-    for (const char c : key) {
-        token += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
-    }
-    return token;
-}
-
 }  // namespace
 
 Manifest read_manifest(const std::filesystem::path& file)
@@ -139,7 +131,7 @@ Manifest read_manifest(const std::filesystem::path& file)
     m.merged_shards = r.count("/merged_shards");
     for (const auto& [plan, count] :
          r.value("/plans", nlohmann::json::value_t::object, "an object").items()) {
-        m.plans[plan] = r.count("/plans/" + pointer_token(plan));
+        m.plans[plan] = r.count("/plans/" + escape_token(plan));
     }
     return m;
 }

@@ -125,15 +125,25 @@ void normalise_number(json& value, const json& types) {
     }
 }
 
-/// A oneOf/anyOf whose branches only name required keys reads best as a list of alternatives.
+/// The keys each branch of a oneOf/anyOf requires; none when a branch requires none, or (with
+/// `only_required`) asks for anything besides.
+std::vector<std::vector<std::string>> required_sets(const json& branches, bool only_required) {
+    std::vector<std::vector<std::string>> sets;
+    for (const auto& branch : branches) {
+        const auto required = branch.find("required");
+        if (required == branch.end() || required->empty() || (only_required && branch.size() != 1)) return {};
+        sets.emplace_back(required->begin(), required->end());
+    }
+    return sets;
+}
+
+/// A oneOf/anyOf whose branches only name required keys reads best as a list of alternatives:
+/// "main, cross | x_mm, y_mm".
 std::string alternatives(const json& branches) {
     std::string text;
-    for (const auto& branch : branches) {
-        if (branch.size() != 1 || !branch.contains("required")) return {};
+    for (const auto& keys : required_sets(branches, true)) {
         if (!text.empty()) text += " | ";
-        std::string names;
-        for (const auto& key : branch["required"]) names += (names.empty() ? "" : ", ") + key.get<std::string>();
-        text += names;
+        for (std::size_t k = 0; k < keys.size(); ++k) text += (k == 0 ? "" : ", ") + keys[k];
     }
     return text;
 }
@@ -145,15 +155,10 @@ std::string object_shapes(const json& node) {
         const auto branches = node.find(keyword);
         if (branches == node.end()) continue;
         std::string text;
-        for (const auto& branch : *branches) {
-            const auto required = branch.find("required");
-            if (required == branch.end() || required->empty()) return {};
-            std::string names;
-            for (std::size_t k = 0; k < required->size(); ++k) {
-                names += (k == 0 ? "" : k + 1 == required->size() ? " and " : ", ") +
-                         (*required)[k].get<std::string>();
-            }
-            text += (text.empty() ? "an object with " : ", or with ") + names;
+        for (const auto& keys : required_sets(*branches, false)) {
+            text += text.empty() ? "an object with " : ", or with ";
+            for (std::size_t k = 0; k < keys.size(); ++k)
+                text += (k == 0 ? "" : k + 1 == keys.size() ? " and " : ", ") + keys[k];
         }
         return text;
     }
@@ -183,6 +188,11 @@ const json* Schema::node_at(std::string_view dotted) const {
 
 void Schema::check(json& value, const json& node, const std::string& pointer,
                    std::vector<Diagnostic>& out) const {
+    check_node(value, node, pointer, out, {});
+}
+
+void Schema::check_node(json& value, const json& node, const std::string& pointer, std::vector<Diagnostic>& out,
+                        std::string_view also) const {
     const auto fail = [&](std::string message, const std::string& where) {
         out.push_back({where, 0, 0, std::move(message)});
     };
@@ -215,7 +225,8 @@ void Schema::check(json& value, const json& node, const std::string& pointer,
         }
         if (!ok) {
             const std::string hint = value.is_string() ? suggestion(value.get<std::string>(), names) : "";
-            fail("must be one of " + listed + ", got " + describe_value(value) + hint, pointer);
+            const std::string other = also.empty() ? std::string() : ", or " + std::string(also);
+            fail("must be one of " + listed + other + ", got " + describe_value(value) + hint, pointer);
             return;
         }
     }
@@ -307,22 +318,11 @@ void Schema::check(json& value, const json& node, const std::string& pointer,
         check(probe, *condition, pointer, ignored);
         const auto branch = node.find(ignored.empty() ? "then" : "else");
         if (branch != node.end()) {
-            const std::size_t first = out.size();
-            check(value, *branch, pointer, out);
-            // A value of the condition's kind that is not one of its listed values: the list
-            // alone would hide that a value of the other kind is accepted too.
+            // A value of the condition's kind that is not one of the values it lists: the list
+            // alone would hide that a value of the other kind (an object) is accepted too.
             const auto other = node.find("else");
-            const std::string shapes = other == node.end() || !ignored.empty()
-                                           ? std::string()
-                                           : object_shapes(*other);
-            for (std::size_t k = first; k < out.size() && !shapes.empty(); ++k) {
-                std::string& message = out[k].message;
-                const std::size_t got_at = message.find(", got ");
-                if (out[k].pointer == pointer && message.rfind("must be one of ", 0) == 0 &&
-                    got_at != std::string::npos) {
-                    message.insert(got_at, ", or " + shapes);
-                }
-            }
+            const std::string shapes = ignored.empty() && other != node.end() ? object_shapes(*other) : std::string();
+            check_node(value, *branch, pointer, out, shapes);
         }
     }
     for (const char* keyword : {"oneOf", "anyOf"}) {

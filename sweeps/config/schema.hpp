@@ -54,6 +54,11 @@ public:
     [[nodiscard]] const std::vector<std::string>& paths() const { return m_paths; }
 
 private:
+    /// check, with `also` (what else the enclosing node accepts, e.g. "an object with main and
+    /// cross") named after the values an enum of `node` itself lists.
+    void check_node(nlohmann::json& value, const nlohmann::json& node, const std::string& pointer,
+                    std::vector<Diagnostic>& out, std::string_view also) const;
+
     nlohmann::json m_root;
     std::vector<std::string> m_paths;
 };

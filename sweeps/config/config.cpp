@@ -137,7 +137,6 @@ void check_points(const Config& config, std::vector<Diagnostic>& out) {
         if (i >= first_points) checked.push_back(i);  // ascending: kinds is sorted
     const std::size_t n = checked.size();
     const Schema& schema = Schema::stringbed();
-    const json& scene_node = *schema.node_at("scene");
     struct Outcome {
         bool failed = false;
         bool of_a_kind = false;
@@ -151,9 +150,7 @@ void check_points(const Config& config, std::vector<Diagnostic>& out) {
             try {
                 expansion.point_into(i, point);
                 if (std::binary_search(kinds.begin(), kinds.end(), i)) {
-                    json scene = point.scene;  // check() fills in defaults
-                    std::vector<Diagnostic> problems;
-                    schema.check(scene, scene_node, "/scene", problems);
+                    std::vector<Diagnostic> problems = schema.scene_problems(point.scene);
                     if (!problems.empty()) {
                         outcomes[k] = {true, true, std::move(problems)};
                         continue;

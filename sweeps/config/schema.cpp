@@ -174,6 +174,13 @@ const Schema& Schema::stringbed() {
     return schema;
 }
 
+std::vector<Diagnostic> Schema::scene_problems(const json& scene) const {
+    json copy = scene;
+    std::vector<Diagnostic> problems;
+    check(copy, *node_at("scene"), "/scene", problems);
+    return problems;
+}
+
 const json* Schema::node_at(std::string_view dotted) const {
     const json* node = &m_root;
     for (const auto& part : split_path(dotted)) {

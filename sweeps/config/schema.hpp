@@ -47,6 +47,10 @@ public:
     void check(nlohmann::json& value, const nlohmann::json& node, const std::string& pointer,
                std::vector<Diagnostic>& out) const;
 
+    /// The problems of a scene object (a point's "scene") against the schema's scene node, found
+    /// on a copy (check fills in defaults), with pointers under "/scene".
+    [[nodiscard]] std::vector<Diagnostic> scene_problems(const nlohmann::json& scene) const;
+
     /// The node a dotted path names, following "properties"; nullptr when the schema has no such key.
     [[nodiscard]] const nlohmann::json* node_at(std::string_view dotted) const;
 

@@ -122,10 +122,7 @@ Scene to_scene(const json& scene) {
     } catch (const std::exception& e) {
         // Only a scene that does not pass the schema gets here (a point of a kind that loading
         // did not check, or a caller's own scene): the schema says what is wrong with it.
-        json checked = scene;
-        std::vector<Diagnostic> schema_problems;
-        const Schema& schema = Schema::stringbed();
-        schema.check(checked, *schema.node_at("scene"), "/scene", schema_problems);
+        std::vector<Diagnostic> schema_problems = Schema::stringbed().scene_problems(scene);
         if (!schema_problems.empty()) throw ConfigError("", std::move(schema_problems));
         throw ConfigError("", {{"/scene", 0, 0, std::string("not a checked scene: ") + e.what()}});
     }

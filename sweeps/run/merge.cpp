@@ -1,5 +1,6 @@
 #include "merge.hpp"
 
+#include "../config/schema.hpp"
 #include "../expand/expand.hpp"
 #include "../table/csv.hpp"
 #include "manifest.hpp"
@@ -13,7 +14,6 @@
 #include <fstream>
 #include <memory>
 #include <optional>
-#include <regex>
 #include <vector>
 
 namespace stringbed::sweeps {
@@ -307,13 +307,19 @@ MergeSummary merge_shards(const fs::path& dir)
         earlier = {"field.csv", "curve.csv", "summary.csv"};
         if (const auto tables = existing.config.find("tables");
             tables != existing.config.end() && tables->is_array()) {
-            // Only names a config may give (a file name of letters, digits, _ . -): a manifest
-            // edited by hand must not make the merge remove a file elsewhere.
-            static const std::regex file_name("[A-Za-z0-9][A-Za-z0-9_.-]*");
+            // Only names the schema lets a config give (a plain file name stem): a manifest edited
+            // by hand must not make the merge remove a file elsewhere.
+            const Schema& schema = Schema::stringbed();
+            const nlohmann::json& name_node = schema.root()["properties"]["tables"]["items"]["properties"]["name"];
             for (const auto& table : *tables) {
-                if (table.is_object() && table.contains("name") && table["name"].is_string() &&
-                    std::regex_match(table["name"].get<std::string>(), file_name)) {
-                    earlier.push_back(table["name"].get<std::string>() + ".csv");
+                if (!table.is_object() || !table.contains("name")) {
+                    continue;
+                }
+                nlohmann::json name = table["name"];
+                std::vector<Diagnostic> problems;
+                schema.check(name, name_node, "", problems);
+                if (problems.empty()) {
+                    earlier.push_back(name.get<std::string>() + ".csv");
                 }
             }
         }

@@ -110,6 +110,14 @@ TEST_CASE("a merge over an earlier merge of another config leaves none of the ea
     write_tables(before, dir / "points.csv", dir.path());
     REQUIRE(fs::exists(dir / "field.csv"));
     REQUIRE(fs::exists(dir / "k.csv"));
+    // A manifest edited by hand to name a table by a path (here back into the folder, which
+    // stands for any other): a name the schema refuses removes nothing.
+    {
+        nlohmann::json manifest = nlohmann::json::parse(read_text(dir / "manifest.json"));
+        manifest["config"]["tables"].push_back({{"name", "../" + dir.path().filename().string() + "/outside"}});
+        std::ofstream(dir / "manifest.json", std::ios::binary) << manifest.dump(2);
+        std::ofstream(dir / "outside.csv", std::ios::binary) << "kept\n";
+    }
     for (const char* shard : {"shard-0-of-2", "shard-1-of-2"}) fs::remove_all(dir / shard);
     run_shard(after, dir.path(), 0, 2);
     run_shard(after, dir.path(), 1, 2);
@@ -118,6 +126,7 @@ TEST_CASE("a merge over an earlier merge of another config leaves none of the ea
         CAPTURE(name);
         CHECK_FALSE(fs::exists(dir / name));  // summary.csv comes back with write_tables
     }
+    CHECK(read_text(dir / "outside.csv") == "kept\n");
     ScratchDir whole;
     RunOptions options;
     options.out_dir = whole.path();

@@ -252,36 +252,31 @@ void check_replaceable(const fs::path& file, const std::vector<std::string>& hea
     CsvReader reader(in);
     std::vector<std::string> fields;
     std::vector<std::string> first, last;
-    std::size_t rows = 0;
-    std::string malformed;
-    bool header_ok = false;
+    std::string why;  // empty while the file may be this sweep's
     try {
-        header_ok = reader.next(fields) && fields == header;
-        while (header_ok && reader.next(fields) && !reader.last_unterminated()) {
+        if (!reader.next(fields) || fields != header) {
+            why = "holds another header";
+        }
+        for (std::size_t rows = 0; why.empty() && reader.next(fields) && !reader.last_unterminated(); ++rows) {
             std::size_t point = 0;
             if (fields.size() != header.size() || !parse_index(fields[0], point) || point != rows ||
                 point >= expansion.size()) {
-                refuse("holds rows of another sweep (line " + std::to_string(reader.line()) + ")");
+                why = "holds rows of another sweep (line " + std::to_string(reader.line()) + ")";
             }
             (rows == 0 ? first : last) = fields;
-            ++rows;
         }
-    } catch (const MergeError&) {
-        throw;
     } catch (const std::runtime_error& error) {
-        malformed = error.what();
-    }
-    if (!malformed.empty()) {
-        refuse("is not CSV (" + malformed + ")");
-    }
-    if (!header_ok) {
-        refuse("holds another header");
+        why = std::string("is not CSV (") + error.what() + ")";
     }
     for (const std::vector<std::string>* row : {&first, &last}) {
         std::size_t point = 0;
-        if (!row->empty() && parse_index((*row)[0], point) && (*row)[1] != expansion.parameter_hash(point)) {
-            refuse("holds rows of another config");
+        if (why.empty() && !row->empty() && parse_index((*row)[0], point) &&
+            (*row)[1] != expansion.parameter_hash(point)) {
+            why = "holds rows of another config";
         }
+    }
+    if (!why.empty()) {
+        refuse(why);
     }
 }
 

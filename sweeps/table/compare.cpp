@@ -224,7 +224,7 @@ std::optional<std::unordered_map<std::string, std::size_t>> point_index(const Ta
 }
 
 /// The first record of a CSV file: its header (none when it cannot be read; read_table says why).
-std::vector<std::string> header_of(const std::filesystem::path& path)
+std::vector<std::string> file_header(const std::filesystem::path& path)
 {
     std::ifstream in(path, std::ios::binary);
     std::vector<std::string> header;
@@ -243,7 +243,7 @@ void check_tolerance_columns(const CompareOptions& options, const std::vector<st
 {
     std::set<std::string> columns;
     for (const auto& file : files) {
-        const auto header = header_of(file);
+        const auto header = file_header(file);
         columns.insert(header.begin(), header.end());
     }
     for (const auto* given : {&options.column_rtol, &options.column_atol}) {
@@ -466,7 +466,6 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
             check_tolerance_columns(options, {a, b});
             compare_tables(a.filename().string(), read_table(a), read_table(b), options, report);
         }
-
     } catch (const std::exception& error) {
         report.finish_list();
         out << "error: " << error.what() << '\n';

@@ -24,16 +24,19 @@ namespace {
 
 using namespace stringbed::cli;
 
-/// A count given as digits only: CLI11 would read "-1" into an unsigned as its largest value.
-CLI::Validator count_check()
+/// A count given as digits only (CLI11 would read "-1" into an unsigned as its largest value),
+/// and with `positive`, not zero.
+CLI::Validator count_check(bool positive = false)
 {
     return CLI::Validator(
-        [](std::string& value) {
-            return !value.empty() && value.find_first_not_of("0123456789") == std::string::npos
-                       ? std::string()
-                       : "expected a count (0 or more), got '" + value + "'";
+        [positive](std::string& value) {
+            const bool digits = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
+            const bool zero = value.find_first_not_of('0') == std::string::npos;
+            return digits && !(positive && zero) ? std::string()
+                   : positive                    ? "expected a positive integer, got '" + value + "'"
+                                                 : "expected a count (0 or more), got '" + value + "'";
         },
-        "N >= 0");
+        positive ? "N >= 1" : "N >= 0");
 }
 
 /// A path given as an empty string would mean the default one: refused instead.
@@ -51,14 +54,7 @@ void add_config_options(CLI::App& command, ConfigArgs& args, bool size_limits)
         ->allow_extra_args(false);
     if (size_limits) {
         command.add_option("--max-points", args.max_points, "Refuse a sweep with more points (default 1000000)")
-            ->check(CLI::Validator(
-                [](std::string& value) {
-                    return value.find_first_not_of("0123456789") == std::string::npos &&
-                                   value.find_first_not_of('0') != std::string::npos
-                               ? std::string()
-                               : "expected a positive integer, got '" + value + "'";
-                },
-                "N >= 1"));
+            ->check(count_check(true));
         command.add_flag("--allow-large", args.allow_large, "Run a sweep over --max-points points");
     } else {
         args.allow_large = true;  // the command runs no sweep, so no sweep is too large for it

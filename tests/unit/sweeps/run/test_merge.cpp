@@ -35,9 +35,18 @@ std::string merge_error(const fs::path& dir)
     return "no error";
 }
 
-/// Writes `records` (header first) as a CSV file.
-void write_records(const fs::path& file, const std::vector<std::vector<std::string>>& records)
+/// Runs both shards of `config` into `dir`, then sets `column` of data row `row` (1 = the first)
+/// of shard `shard`'s points.csv to `value`.
+void edit_shard_row(const Config& config, const fs::path& dir, std::size_t shard, std::size_t row,
+                    const std::string& column, const std::string& value)
 {
+    run_shard(config, dir, 0, 2);
+    run_shard(config, dir, 1, 2);
+    const fs::path file = dir / Shard{shard, 2}.dir_name() / "points.csv";
+    auto records = read_records(file);
+    const auto at = static_cast<std::size_t>(std::find(records[0].begin(), records[0].end(), column) - records[0].begin());
+    REQUIRE(at < records[0].size());
+    records[row][at] = value;
     std::string text;
     for (const auto& r : records) {
         text += csv_row(r);
@@ -282,26 +291,14 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
     SUBCASE("a row with a wrong parameter hash")
     {
         ScratchDir dir;
-        run_shard(config, dir.path(), 0, 2);
-        run_shard(config, dir.path(), 1, 2);
-        const fs::path file = dir / "shard-0-of-2" / "points.csv";
-        auto records = read_records(file);
-        records[2][1] = "0123456789abcdef";
-        write_records(file, records);
+        edit_shard_row(config, dir.path(), 0, 2, "parameter_hash", "0123456789abcdef");
         CHECK(merge_error(dir.path()).find("point 2 has parameter_hash 0123456789abcdef") != std::string::npos);
         CHECK(only_shards(dir.path()));
     }
     SUBCASE("a row with a status no run writes")
     {
         ScratchDir dir;
-        run_shard(config, dir.path(), 0, 2);
-        run_shard(config, dir.path(), 1, 2);
-        const fs::path file = dir / "shard-1-of-2" / "points.csv";
-        auto records = read_records(file);
-        const auto status = static_cast<std::size_t>(
-            std::find(records[0].begin(), records[0].end(), "status") - records[0].begin());
-        records[1][status] = "bad";  // point 1: the shard's first row
-        write_records(file, records);
+        edit_shard_row(config, dir.path(), 1, 1, "status", "bad");  // point 1: the shard's first row
         CHECK(merge_error(dir.path()).find("line 2: point 1 has status \"bad\", not one a run writes") !=
               std::string::npos);
         CHECK(only_shards(dir.path()));

@@ -197,6 +197,37 @@ TEST_CASE("resume keeps only the rows that match the expansion")
         CHECK_FALSE(fs::exists(partial_path(dir.path(), "field.csv")));
         CHECK(without_timings(dir / "points.csv") == without_timings(fresh / "points.csv"));
     }
+    SUBCASE("a header-only field beside kept points that asked for it is kept")
+    {
+        // Every point asks for a field and a curve and fails, so neither file has a row: the
+        // uninterrupted run publishes both as their header. A resume with every point kept runs
+        // nothing that could create them again.
+        RunOptions options;
+        options.jobs = 2;
+        options.simulate = [](const Scene& scene) {
+            Result result = simulate(scene);
+            result.status = Status::singular;
+            result.message = "pivot 3 is zero";
+            return result;
+        };
+        ScratchDir failed;
+        options.out_dir = failed.path();
+        run_sweep(config, options);
+        REQUIRE(read_records(failed / "field.csv").size() == 1);
+        REQUIRE(read_records(failed / "curve.csv").size() == 1);
+        ScratchDir dir;
+        write(partial_path(dir.path(), "points.csv"), read_text(failed / "points.csv"));
+        write(partial_path(dir.path(), "field.csv"), read_text(failed / "field.csv"));
+        write(partial_path(dir.path(), "curve.csv"), read_text(failed / "curve.csv"));
+        int calls = 0;
+        options.out_dir = dir.path();
+        options.resume = true;
+        options.simulate = [&](const Scene& scene) { ++calls; return simulate(scene); };
+        const RunSummary resumed = run_sweep(config, options);
+        CHECK(resumed.resumed_points == 18);
+        CHECK(calls == 0);
+        check_same_results(failed.path(), dir.path());
+    }
     SUBCASE("finished files without a manifest (a crash between the renames) are rescanned")
     {
         ScratchDir dir;

@@ -85,12 +85,16 @@ Method method_of(const std::string& name) { return name == "adaptive" ? Method::
 }  // namespace
 
 BedGeometry to_bed(const json& scene) {
+    BedGeometry bed;
     try {
-        return build_bed(scene.at("bed"));
+        bed = build_bed(scene.at("bed"));
     } catch (const std::invalid_argument& e) {
         // Numbers each within bounds that together make no bed (a main outside the outline).
         throw ConfigError("", {{"/scene/bed", 0, 0, e.what()}});
     }
+    // Strings that rounding puts at one position (a spacing of 1e-320 mm) pass every bound too.
+    if (std::string e = check_geometry(bed); !e.empty()) throw ConfigError("", {{"/scene/bed", 0, 0, e}});
+    return bed;
 }
 
 Scene to_scene(const json& scene) {

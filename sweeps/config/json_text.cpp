@@ -68,10 +68,7 @@ Diagnostic at(std::string_view text, std::size_t offset, std::string message) {
 /// Everything the parser must not see, found in one pass over the text.
 std::optional<Diagnostic> prescan(std::string_view text, bool limit_size) {
     if (limit_size && text.size() > max_text_bytes) {
-        return Diagnostic{"", 0, 0,
-                          "the file has " + std::to_string(text.size()) +
-                              " bytes, more than the limit of " + std::to_string(max_text_bytes) +
-                              " (16 MiB) for a config"};
+        return Diagnostic{"", 0, 0, too_large_message()};
     }
     int depth = 0;
     bool in_string = false;
@@ -246,6 +243,10 @@ std::size_t locate_repeated_key(std::string_view text, std::string_view pointer)
 }
 
 }  // namespace
+
+std::string too_large_message() {
+    return "the file has more than " + std::to_string(max_text_bytes) + " bytes, the limit (16 MiB) for a config";
+}
 
 std::size_t locate(std::string_view text, std::string_view pointer) {
     return locate_tokens(Scanner(text), text, pointer_tokens(pointer));

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -17,6 +18,9 @@ namespace stringbed::sweeps {
 
 inline constexpr std::size_t max_text_bytes = 16u << 20;  ///< 16 MiB
 inline constexpr int max_depth = 64;                       ///< nested arrays and objects
+
+/// What a config above max_text_bytes is told, wherever its size is found.
+std::string too_large_message();
 
 /// 1-based line and column (in characters, not bytes) of byte `offset` of `text`; a leading
 /// byte-order mark takes no column.

@@ -59,8 +59,7 @@ std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args)
             return std::nullopt;
         }
         if (text.size() > limit) {
-            std::cerr << args.config_path << ": the file has more than " << limit
-                      << " bytes, the limit (16 MiB) for a config\n";
+            std::cerr << sweeps::one_line(args.config_path) << ": " << sweeps::too_large_message() << '\n';
             return std::nullopt;
         }
         source = args.config_path;

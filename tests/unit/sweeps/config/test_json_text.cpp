@@ -85,7 +85,7 @@ TEST_CASE("deep nesting is refused before the parser sees it") {
 TEST_CASE("a file above 16 MiB is refused without parsing") {
     std::string huge = "{\"name\": \"" + std::string(16u << 20, 'a') + "\"}";
     const auto d = only_problem(huge);
-    CHECK(contains(d.message, "more than the limit"));
+    CHECK(contains(d.message, "the file has more than 16777216 bytes"));
     CHECK(contains(d.message, "16 MiB"));
 }
 

@@ -506,22 +506,48 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
     // A bound on the Hermite rule's error over an interval with events inside, pieces
     // first..last_piece. The error is the integral of the rule's Peano kernel against dg':
     // h^2 phi(s) with phi(s) = s^2/2 - s/2 + 1/12, s = (b - lambda)/h, |phi| <= 1/12. A jump J of
-    // g' at an event contributes -J h^2 phi(s), the smooth change of g' within the pieces at most
-    // h^2/12 times its size. The jumps come from the estimates above, the smooth change is what
-    // the exact one-sided g' at the ends leave over, |g'_a+ - d_first| + |d_last - g'_b-|. In
-    // |h^2/12 (g'_a - g'_b)| jumps of both signs cancel; here they add. Stops once past `limit`.
+    // g' at an event contributes -J h^2 phi(s), the smooth change of g' within a piece at most
+    // h^2/12 times its size. In |h^2/12 (g'_a - g'_b)| jumps of both signs cancel; here they add.
+    // g' along piece k at the load node is estimated from the weights kept at each end of the
+    // interval, da_k and db_k, each right to first order in how far the path moves from its end.
+    // Three readings of them give three bounds, and the largest is taken: g' along piece k is da_k
+    // throughout, or db_k, or interpolated linearly between them (d_k(lambda)). In each, the jump
+    // at event k is d_k - d_(k-1) there, the smooth change within piece k is d_k across it, and
+    // what the exact one-sided g' at the two ends leave over beyond the estimates counts as
+    // smooth change too. Where the path moves far across the interval the readings disagree and
+    // the bound errs upward: one end's estimates alone missed the jumps by a factor of ten across
+    // [0, 1] (docs/model.md). Stops once past `limit`.
+    std::vector<double> along_a, along_b;
     auto kink_bound = [&](const Sample& a, const Sample& b, size_t first, size_t last_piece, double limit) {
-        const InPlaneState& weights = a.jump_weights ? *a.jump_weights : *b.jump_weights;
         const double h = b.lambda - a.lambda;
-        double previous = along(weights, first);
-        double total = std::abs(a.dg_right[m_load_node] - previous) / 12.0;
-        for (size_t k = first + 1; k <= last_piece && total <= limit; ++k) {
-            const double d = along(weights, k);
-            const double s = (b.lambda - pieces[k].lambda0) / h;
-            total += std::abs(d - previous) * std::abs(s * s / 2.0 - s / 2.0 + 1.0 / 12.0);
-            previous = d;
+        along_a.clear();
+        along_b.clear();
+        for (size_t k = first; k <= last_piece; ++k) {
+            along_a.push_back(along(*a.jump_weights, k));
+            along_b.push_back(along(*b.jump_weights, k));
         }
-        return h * h * (total + std::abs(b.dg_left[m_load_node] - previous) / 12.0);
+        auto phi = [](double s) { return std::abs(s * s / 2.0 - s / 2.0 + 1.0 / 12.0); };
+        double largest = 0.0;
+        enum class Reading { a_end, b_end, interpolated };
+        for (const Reading reading : {Reading::a_end, Reading::b_end, Reading::interpolated}) {
+            auto d = [&](size_t k, double lambda) {
+                const double t = reading == Reading::a_end ? 0.0
+                                 : reading == Reading::b_end ? 1.0
+                                                             : (lambda - a.lambda) / h;
+                return (1.0 - t) * along_a[k - first] + t * along_b[k - first];
+            };
+            double total = std::abs(a.dg_right[m_load_node] - d(first, a.lambda)) / 12.0;
+            for (size_t k = first; k <= last_piece && total <= limit; ++k) {
+                const double begin = k == first ? a.lambda : pieces[k].lambda0;
+                const double end = k == last_piece ? b.lambda : pieces[k + 1].lambda0;
+                if (k > first) total += std::abs(d(k, begin) - d(k - 1, begin)) * phi((b.lambda - begin) / h);
+                total += std::abs(d(k, end) - d(k, begin)) / 12.0;
+            }
+            total += std::abs(b.dg_left[m_load_node] - d(last_piece, b.lambda)) / 12.0;
+            largest = std::max(largest, h * h * total);
+            if (total > limit) break;
+        }
+        return largest;
     };
     auto hermite = [](const Sample& a, const Sample& b) -> Vector {
         const double h = b.lambda - a.lambda;
@@ -540,7 +566,10 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
     };
     std::vector<Interval> stack;
     Interval whole_path;
-    if (!sample(0, 0, 0.0, whole_path.a) || !sample(last, last, 1.0, whole_path.b)) return state;
+    // An interval with events inside has the jump weights at both of its ends (kink_bound).
+    if (!sample(0, 0, 0.0, whole_path.a)) return state;
+    if (last > 0) keep_jump_weights(0, whole_path.a);
+    if (!sample(last, last, 1.0, whole_path.b)) return state;
     keep_z_condition(result);  // K_z at full load, whatever order the samples come in
     if (last > 0) keep_jump_weights(last, whole_path.b);
     const double scale = std::abs(whole_path.a.g[m_load_node]);
@@ -587,7 +616,7 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
             if (above == end || (above != begin && centre - std::prev(above)->lambda0 < above->lambda0 - centre))
                 --split;
             if (!sample(split - 1, split, pieces[split].lambda0, mid)) return state;
-            // Either half that still holds events is judged by kink_bound with mid's weights.
+            // Either half that still holds events is judged by kink_bound, with weights at both ends.
             if (split > iv.first_event || split + 1 < iv.end_event) keep_jump_weights(split, mid);
         }
         const Vector left_half = hermite(iv.a, mid);

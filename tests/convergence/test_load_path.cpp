@@ -7,8 +7,10 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 using namespace stringbed;
@@ -111,6 +113,62 @@ TEST_CASE("the adaptive error estimate bounds the true error across slip events 
             CHECK(error < tol);
         }
     }
+}
+
+TEST_CASE("the adaptive error estimate bounds the true error where one interval spans far") {
+    // Off-centre loads with few slip events, where the integration accepts long intervals, even
+    // the whole path, with events inside. Estimating the jumps of g' at those events from one end
+    // of such an interval alone missed them by a factor of ten: the 16x16 specimen at (3, 8),
+    // 40 degrees, mu 1, tolerance 1e-4, estimated 8.4e-5 for a true error of 3.2e-4.
+    struct Case {
+        const char* name;
+        int mains, crosses;
+        double main_spacing_mm, cross_spacing_mm, margin_x_mm, margin_y_mm;
+        double main_tension_N, cross_tension_N, main_diameter_mm, cross_diameter_mm;
+        Crossing at;
+    };
+    const Case cases[] = {{"16x16 specimen at (3, 8)", 16, 16, 12.0, 12.0, 12.0, 12.0, 200.0, 200.0, 1.3, 1.3, {3, 8}},
+                          {"16x16 specimen at (8, 8)", 16, 16, 12.0, 12.0, 12.0, 12.0, 200.0, 200.0, 1.3, 1.3, {8, 8}},
+                          {"7x9, all unequal, at (3, 6)", 7, 9, 11.0, 13.0, 9.0, 15.0, 260.0, 190.0, 1.25, 1.35, {3, 6}}};
+    std::printf("adaptive method, few slip events, 10 to 40 degrees, mu 0.3 to 1, tolerance 1e-2 to 5e-5\n");
+    std::printf("%28s %7s %28s\n", "scene", "points", "least estimate / true error");
+    int checked = 0;
+    for (const Case& c : cases) {
+        int points = 0;
+        double least = std::numeric_limits<double>::infinity();
+        for (const double angle : {10.0, 15.0, 25.0, 40.0}) {
+            for (const double mu : {0.3, 0.5, 1.0}) {
+                CAPTURE(c.name);
+                CAPTURE(angle);
+                CAPTURE(mu);
+                Scene s;
+                s.bed = rectangle_bed(c.mains, c.crosses, c.main_spacing_mm, c.cross_spacing_mm, c.margin_x_mm,
+                                      c.margin_y_mm);
+                s.mains = {c.main_tension_N, c.main_diameter_mm};
+                s.crosses = {c.cross_tension_N, c.cross_diameter_mm};
+                s.friction.mu = mu;
+                s.load = {100.0, angle, c.at, 0.0};
+                s.solver.method = Method::adaptive;
+                s.solver.tolerance = 1e-12;
+                const Result ref = simulate(s);
+                if (ref.status != Status::ok) continue;  // a slide beyond a segment: no reference
+                for (const double tol : {1e-2, 1e-3, 1e-4, 5e-5}) {
+                    CAPTURE(tol);
+                    s.solver.tolerance = tol;
+                    const Result r = simulate(s);
+                    REQUIRE(r.status == Status::ok);
+                    const double error = std::abs(r.stiffness_N_per_mm / ref.stiffness_N_per_mm - 1.0);
+                    CHECK(r.stiffness_error >= error);
+                    CHECK(error < tol);
+                    if (error > 1e-12) least = std::min(least, r.stiffness_error / error);
+                    ++points;
+                }
+            }
+        }
+        std::printf("%28s %7d %28.3g\n", c.name, points, least);
+        checked += points;
+    }
+    CHECK(checked >= 120);
 }
 
 TEST_CASE("the paper scheme's error estimate is above its true error and close to it") {

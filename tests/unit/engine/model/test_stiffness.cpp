@@ -98,3 +98,55 @@ TEST_CASE("Eq. (3) and (8): x system, lateral springs of mains plus non-symmetri
     CHECK(entry(k, n11, n12) == doctest::Approx(-a.max_friction()[n12] / 0.2));
     CHECK(entry(k, n11, n21) == doctest::Approx(-180.0 / (10.0 + 0.0 - 0.25)));
 }
+
+TEST_CASE("Eq. (1) along a straight in-plane path: K_z' by hand, by differences, and its gradient") {
+    const Scene s = small_scene();
+    const Topology t = build_topology(s.bed);
+    const StiffnessPattern shape(t);
+    const Assembler a(shape, s);
+    const int n11 = t.node({1, 1}), n21 = t.node({2, 1}), n12 = t.node({1, 2}), n22 = t.node({2, 2});
+    InPlaneState st{Vector::Zero(4), Vector::Zero(4)};
+    st.ux[n11] = 1.0;
+    st.ux[n21] = 0.5;
+    st.uy[n12] = -0.75;
+    InPlaneState rate{Vector::Zero(4), Vector::Zero(4)};
+    rate.ux[n11] = 0.3;
+    rate.ux[n21] = -0.2;
+    rate.uy[n11] = 0.1;
+    rate.uy[n12] = 0.4;
+    SparseMatrix dk;
+    a.assemble_z_rate(st, rate, dk);
+    // The cross segment (1,1)-(2,1): Lbar = 10 - 1 + 0.5 = 9.5, changing at -0.3 - 0.2 = -0.5 mm
+    // per unit of the path; its spring 0.6 * 180 / Lbar changes at 0.6 * 180 * 0.5 / 9.5^2, and
+    // the off-diagonal entry -spring at minus that.
+    CHECK(entry(dk, n11, n21) == doctest::Approx(-0.6 * 180.0 * 0.5 / (9.5 * 9.5)).epsilon(1e-14));
+    // The main segment (1,1)-(1,2): Lbar = 14 - 0 + (-0.75) = 13.25, changing at -0.1 + 0.4.
+    CHECK(entry(dk, n11, n12) == doctest::Approx(0.6 * 250.0 * 0.3 / (13.25 * 13.25)).epsilon(1e-14));
+    // Node (1,1)'s diagonal: its four springs' rates. Left grommet segment of cross 1: Lbar 6 + 1,
+    // at +0.3; below, main 1 from its grommet: 8 + 0, at +0.1.
+    const double diagonal = -0.6 * 180.0 * 0.3 / (7.0 * 7.0) + 0.6 * 180.0 * 0.5 / (9.5 * 9.5) -
+                            0.6 * 250.0 * 0.1 / (8.0 * 8.0) - 0.6 * 250.0 * 0.3 / (13.25 * 13.25);
+    CHECK(entry(dk, n11, n11) == doctest::Approx(diagonal).epsilon(1e-14));
+    CHECK(entry(dk, n22, n22) == 0.0);  // nothing around (2,2) moves
+
+    // Central differences of assemble_z along the path, whose error is of order h^2.
+    const double h = 1e-4;
+    InPlaneState plus{st.ux + h * rate.ux, st.uy + h * rate.uy};
+    InPlaneState minus{st.ux - h * rate.ux, st.uy - h * rate.uy};
+    SparseMatrix kp, km;
+    a.assemble_z(plus, kp);
+    a.assemble_z(minus, km);
+    const Eigen::MatrixXd differences = (Eigen::MatrixXd(kp) - Eigen::MatrixXd(km)) / (2.0 * h);
+    CHECK((differences - Eigen::MatrixXd(dk)).norm() <= 1e-8 * Eigen::MatrixXd(dk).norm());
+
+    // w^T K_z'(rate) g is linear in the rate with gradient p, for any rate.
+    const Vector w = (Vector(4) << 0.9, -0.4, 1.7, 0.2).finished();
+    const Vector g = (Vector(4) << 1.1, 2.3, -0.6, 0.8).finished();
+    const InPlaneState p = a.z_rate_gradient(st, w, g);
+    for (const InPlaneState& r : {rate, InPlaneState{Vector::Ones(4), -0.5 * Vector::Ones(4)},
+                                  InPlaneState{(Vector(4) << 0.2, -1.3, 0.7, 0.05).finished(), Vector::Zero(4)}}) {
+        a.assemble_z_rate(st, r, dk);
+        const double direct = w.dot(dk * g);
+        CHECK(p.ux.dot(r.ux) + p.uy.dot(r.uy) == doctest::Approx(direct).epsilon(1e-13));
+    }
+}

@@ -134,7 +134,7 @@ bool LoadPath::check_lengths(const InPlaneState& state, Result& result) const {
     const double shortest = m_assembler.shortest_length_mm(state, m_plan.in_plane_y);
     if (shortest > 0.0) return true;
     std::ostringstream s;
-    s << "a slide exceeded a segment's length (shortest current length " << shortest << " mm)";
+    s << "a slide exceeded a segment's length: the shortest segment would be " << shortest << " mm long";
     result.status = Status::collapsed_segment;
     result.message = s.str();
     return false;
@@ -453,12 +453,12 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
     // rule's own error is far smaller). Across events that term can cancel (jumps of g' of both
     // signs), so an interval with events inside is accepted when kink_bound, which adds the
     // jumps' contributions in absolute value, is within its share (docs/model.md). Otherwise an
-    // interval with events inside is split at the event nearest its midpoint; when that was its
-    // only event the halves are smooth and are accepted if they move the whole by no more than
-    // its share, |halves - whole| being their error (an upper estimate: the halves' own error is
-    // of higher order). An interval within one piece is halved and checked by step doubling with
-    // Richardson extrapolation, (halves - whole) / 15. Refined far enough, every interval lies
-    // within one piece, as when each piece was integrated alone.
+    // interval with events inside is split at the event nearest its midpoint and each half is
+    // tested again on its own: |halves - whole| says little of the halves' error there, since the
+    // whole's kink error and the halves' smooth error can cancel in it. An interval within one
+    // piece is halved and checked by step doubling with Richardson extrapolation,
+    // (halves - whole) / 15. Refined far enough, every interval lies within one piece, as when
+    // each piece was integrated alone.
     struct Sample {
         double lambda;
         Vector g;
@@ -572,7 +572,10 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
     if (!sample(last, last, 1.0, whole_path.b)) return state;
     keep_z_condition(result);  // K_z at full load, whatever order the samples come in
     if (last > 0) keep_jump_weights(last, whole_path.b);
-    const double scale = std::abs(whole_path.a.g[m_load_node]);
+    // Shares of the tolerance are of the smaller of g at the two ends, the deflection under the
+    // whole load at the first and at the last stiffness: u_z(1) is not below it while g is
+    // monotone along the path, so the reported relative error stays within the tolerance.
+    const double scale = std::min(std::abs(whole_path.a.g[m_load_node]), std::abs(whole_path.b.g[m_load_node]));
     whole_path.first_event = 1;
     whole_path.end_event = last + 1;
     whole_path.depth = 0;
@@ -602,31 +605,30 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
             return state;
         }
         Sample mid;
-        size_t split = iv.first_event;  // with events inside: the event split at
-        if (one_piece) {
-            const size_t piece = iv.first_event - 1;
-            if (!sample(piece, piece, iv.a.lambda + 0.5 * h, mid)) return state;
-        } else {
+        if (!one_piece) {
+            // Split at the event nearest the midpoint.
             const double centre = iv.a.lambda + 0.5 * h;
             const auto begin = pieces.begin() + static_cast<std::ptrdiff_t>(iv.first_event);
             const auto end = pieces.begin() + static_cast<std::ptrdiff_t>(iv.end_event);
             const auto above = std::lower_bound(begin, end, centre,
                                                 [](const Piece& p, double l) { return p.lambda0 < l; });
-            split = static_cast<size_t>(above - pieces.begin());
+            size_t split = static_cast<size_t>(above - pieces.begin());
             if (above == end || (above != begin && centre - std::prev(above)->lambda0 < above->lambda0 - centre))
                 --split;
             if (!sample(split - 1, split, pieces[split].lambda0, mid)) return state;
             // Either half that still holds events is judged by kink_bound, with weights at both ends.
             if (split > iv.first_event || split + 1 < iv.end_event) keep_jump_weights(split, mid);
+            stack.push_back({mid, std::move(iv.b), split + 1, iv.end_event, 0});
+            stack.push_back({std::move(iv.a), std::move(mid), iv.first_event, split, 0});
+            continue;
         }
+        const size_t piece = iv.first_event - 1;
+        if (!sample(piece, piece, iv.a.lambda + 0.5 * h, mid)) return state;
         const Vector left_half = hermite(iv.a, mid);
         const Vector halves = left_half + hermite(mid, iv.b);
-        const Vector correction = one_piece ? Vector((halves - whole) / 15.0) : Vector::Zero(whole.size());
-        const double err = std::abs(one_piece ? correction[m_load_node] : (halves - whole)[m_load_node]);
-        // Halves that still hold events are not accepted on that comparison, which says little of
-        // their own error; each is tested again on its own.
-        const bool smooth_halves = one_piece || (split == iv.first_event && split + 1 == iv.end_event);
-        if ((err <= tol * scale * h && smooth_halves) || (one_piece && iv.depth >= 30)) {
+        const Vector correction = (halves - whole) / 15.0;
+        const double err = std::abs(correction[m_load_node]);
+        if (err <= tol * scale * h || iv.depth >= 30) {
             // The curve at mid takes the left half's rule alone (the extrapolation is the whole
             // interval's).
             state.uz = uz + left_half;
@@ -638,13 +640,8 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
             record(iv.b.lambda, state, result);
             continue;
         }
-        if (one_piece) {
-            stack.push_back({mid, std::move(iv.b), iv.first_event, iv.end_event, iv.depth + 1});
-            stack.push_back({std::move(iv.a), std::move(mid), iv.first_event, iv.end_event, iv.depth + 1});
-        } else {
-            stack.push_back({mid, std::move(iv.b), split + 1, iv.end_event, 0});
-            stack.push_back({std::move(iv.a), std::move(mid), iv.first_event, split, 0});
-        }
+        stack.push_back({mid, std::move(iv.b), iv.first_event, iv.end_event, iv.depth + 1});
+        stack.push_back({std::move(iv.a), std::move(mid), iv.first_event, iv.end_event, iv.depth + 1});
     }
     state.uz = uz;
     result.deflection_error = error / std::abs(uz[m_load_node]);

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <vector>
 
 using namespace stringbed;
@@ -169,6 +170,54 @@ TEST_CASE("the adaptive error estimate bounds the true error where one interval 
         checked += points;
     }
     CHECK(checked >= 120);
+}
+
+TEST_CASE("the adaptive error estimate bounds the true error where a split at one event leaves a long smooth half") {
+    // Split at its only event, an interval leaves two smooth halves. Accepting them when they
+    // differed from the whole by at most its share was no bound: the whole's error at the kink
+    // and the halves' own error can cancel in that difference. The first scene, at tolerance
+    // 1e-6, estimated 9.9e-9 for a true error of 2.5e-6, almost all of it in the half after the
+    // event; each of these scenes had estimated less than a tenth of its true error.
+    struct Case {
+        const char* name;
+        const char* preset;  // or a rectangle
+        int mains, crosses;
+        double main_tension_N, cross_tension_N, angle_deg, mu;
+        std::optional<Crossing> at;  // or the centre
+        double tolerance;
+    };
+    const Case cases[] = {
+        {"head 16x16 at (4, 8), 30 deg, mu 0.1", "16x16", 0, 0, 250.0, 250.0, 30.0, 0.1, Crossing{4, 8}, 1e-6},
+        {"the same, tolerance 1e-7", "16x16", 0, 0, 250.0, 250.0, 30.0, 0.1, Crossing{4, 8}, 1e-7},
+        {"head 16x15 at (3, 5), 40 deg, mu 0.1", "16x15", 0, 0, 300.0, 200.0, 40.0, 0.1, Crossing{3, 5}, 1e-6},
+        {"head 16x15 at the centre, 10 deg, mu 0.05", "16x15", 0, 0, 150.0, 150.0, 10.0, 0.05, std::nullopt, 2e-6},
+        {"12x12 at (6, 3), 60 deg, mu 0.4", nullptr, 12, 12, 150.0, 150.0, 60.0, 0.4, Crossing{6, 3}, 1e-6},
+        {"24x24 at (2, 2), 50 deg, mu 0.2", nullptr, 24, 24, 150.0, 150.0, 50.0, 0.2, Crossing{2, 2}, 1e-6}};
+    std::printf("adaptive method, a split at one event leaving a long smooth half\n");
+    std::printf("%44s %10s %12s %12s\n", "scene", "tolerance", "true error", "estimate");
+    for (const Case& c : cases) {
+        CAPTURE(c.name);
+        Scene s;
+        s.bed = c.preset ? find_preset(c.preset)->bed() : rectangle_bed(c.mains, c.crosses, 12.0, 12.0, 12.0, 12.0);
+        s.mains = {c.main_tension_N, 1.3};
+        s.crosses = {c.cross_tension_N, 1.3};
+        s.friction.mu = c.mu;
+        const std::optional<Crossing> centre = named_crossing(s.bed, NamedPosition::centre);
+        REQUIRE((c.at || centre));
+        s.load = {100.0, c.angle_deg, c.at ? *c.at : *centre, 0.0};
+        s.solver.method = Method::adaptive;
+        s.solver.tolerance = 1e-12;
+        const Result ref = simulate(s);
+        REQUIRE(ref.status == Status::ok);
+        s.solver.tolerance = c.tolerance;
+        const Result r = simulate(s);
+        REQUIRE(r.status == Status::ok);
+        const double error = std::abs(r.stiffness_N_per_mm / ref.stiffness_N_per_mm - 1.0);
+        std::printf("%44s %10.0e %12.3g %12.3g\n", c.name, c.tolerance, error, r.stiffness_error);
+        CHECK(r.stiffness_error >= error);
+        CHECK(r.stiffness_error <= c.tolerance);
+        CHECK(error < c.tolerance);
+    }
 }
 
 TEST_CASE("the paper scheme's error estimate is above its true error and close to it") {

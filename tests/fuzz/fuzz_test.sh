@@ -24,7 +24,7 @@ if [[ ! -f $build/CMakeCache.txt ]]; then
         -DCMAKE_CXX_FLAGS_RELEASE="-O1 -gline-tables-only" \
         -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" \
         "-DSTRINGBED_SANITIZE=address;undefined" \
-        -DSTRINGBED_FUZZ=ON -DSTRINGBED_TESTS=ON >"$build.configure.log" 2>&1 ||
+        -DSTRINGBED_FUZZ=ON -DSTRINGBED_TESTS=ON -DCMAKE_UNITY_BUILD=ON >"$build.configure.log" 2>&1 ||
         { cat "$build.configure.log"; exit 1; }
 fi
 cmake --build "$build" --target config_fuzz -j2

@@ -21,8 +21,11 @@ fail() { echo "FAIL [sanitizers.$kind]: $*" >&2; exit 1; }
 now() { date +%s.%N; }
 seconds_since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.0f", b - a }'; }
 
+# A unity build: the sources of each target compiled in batches, which parse the heavy headers
+# (Eigen, nlohmann/json, doctest) once a batch. The ordinary tree compiles each file alone, so a
+# missing include still shows there. Measured for asan_ubsan on 2 cores: 250 s against 322 s.
 configure=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTRINGBED_TESTS=ON -DSTRINGBED_WERROR=OFF
-           -DSTRINGBED_BENCHMARKS=OFF -DSTRINGBED_FUZZ=OFF)
+           -DSTRINGBED_BENCHMARKS=OFF -DSTRINGBED_FUZZ=OFF -DCMAKE_UNITY_BUILD=ON)
 case $kind in
 asan_ubsan)
     # -O1 and line tables halve the compile time of -O2 -g (measured on sweeps/run/runner.cpp:

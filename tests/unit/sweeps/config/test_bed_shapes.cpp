@@ -22,7 +22,7 @@ std::string with_bed(const std::string& bed, const std::string& load = R"("at": 
     return R"({"name": "t", "scene": {"bed": {)" + bed + R"(}, "load": {)" + load + "}}}";
 }
 
-Scene scene_of(const std::string& text) { return to_scene(load_config(text, "t.json").document.at("scene")); }
+Scene loaded_scene(const std::string& text) { return to_scene(load_config(text, "t.json").document.at("scene")); }
 
 /// Shortest round-trip text of a double, so that a config carries a number exactly.
 std::string exact(double value) {
@@ -34,7 +34,7 @@ std::string exact(double value) {
 }  // namespace
 
 TEST_CASE("ellipse by length and width: strings on the centre lines, each spanning its chord") {
-    const Scene s = scene_of(with_bed(R"("shape": "ellipse", "length_mm": 300, "width_mm": 240,
+    const Scene s = loaded_scene(with_bed(R"("shape": "ellipse", "length_mm": 300, "width_mm": 240,
         "mains": 3, "main_spacing_mm": 60, "crosses": 2, "cross_spacing_mm": 100)"));
     REQUIRE(s.bed.mains.size() == 3);
     REQUIRE(s.bed.crosses.size() == 2);
@@ -53,7 +53,7 @@ TEST_CASE("ellipse by length and width: strings on the centre lines, each spanni
 }
 
 TEST_CASE("ellipse and superellipse: explicit offsets from the centre lines") {
-    const Scene s = scene_of(with_bed(R"("shape": "superellipse", "exponent": 4, "length_mm": 300, "width_mm": 200,
+    const Scene s = loaded_scene(with_bed(R"("shape": "superellipse", "exponent": 4, "length_mm": 300, "width_mm": 200,
         "main_offsets_mm": [-40, 0, 25.5], "cross_offsets_mm": [-100, 10])"));
     REQUIRE(s.bed.mains.size() == 3);
     CHECK(s.bed.mains[0].position_mm == doctest::Approx(60.0).epsilon(1e-14));
@@ -71,12 +71,12 @@ TEST_CASE("ellipse and superellipse: explicit offsets from the centre lines") {
 TEST_CASE("superellipse by head size and proportions is the preset it describes; preset by name") {
     for (const Preset& p : presets()) {
         INFO(std::string(p.name));
-        const Scene by_numbers = scene_of(with_bed(
+        const Scene by_numbers = loaded_scene(with_bed(
             R"("shape": "superellipse", "head_sq_in": )" + exact(p.head_sq_in) + R"(, "length_over_width": )" +
             exact(p.length_over_width) + R"(, "exponent": )" + exact(p.exponent) + R"(, "mains": )" +
             std::to_string(p.mains) + R"(, "main_spacing_mm": )" + exact(p.main_spacing_mm) + R"(, "crosses": )" +
             std::to_string(p.crosses) + R"(, "cross_spacing_mm": )" + exact(p.cross_spacing_mm)));
-        const Scene by_name = scene_of(with_bed(R"("shape": "preset", "preset": ")" + std::string(p.name) + "\""));
+        const Scene by_name = loaded_scene(with_bed(R"("shape": "preset", "preset": ")" + std::string(p.name) + "\""));
         const BedGeometry expected = p.bed();
         CHECK(by_numbers.bed.mains == expected.mains);
         CHECK(by_numbers.bed.crosses == expected.crosses);

@@ -21,7 +21,7 @@ Range range_of(const char* axis, std::size_t max_values = 10'000'000) {
     return range;
 }
 
-Config config_with(const std::string& sweep) { return load_config(specimen(sweep + ","), "t.json"); }
+Config axis_config(const std::string& sweep) { return load_config(specimen(sweep + ","), "t.json"); }
 }  // namespace
 
 TEST_CASE("a range's value k comes from k alone: the decimals a reader expects, in any order") {
@@ -57,7 +57,7 @@ TEST_CASE("an axis of ten million values is a few numbers") {
 TEST_CASE("range values are stored as the schema normalises the parameter's numbers") {
     // The schema makes from/to/step doubles; an "integer" parameter takes the integral values as
     // integers, a "number" parameter takes integers as doubles (Schema::check).
-    const Config c = config_with(R"("sweep": {"grid": [
+    const Config c = axis_config(R"("sweep": {"grid": [
       {"path": "scene.bed.mains", "from": 12, "to": 18, "step": 2},
       {"path": "scene.mains.tension_N", "from": 150, "to": 300, "count": 4}]})");
     const AxisValues& mains = c.sweep.grid.at(0).values;
@@ -75,7 +75,7 @@ TEST_CASE("range values are stored as the schema normalises the parameter's numb
         CHECK(tension[k].get<double>() == 150.0 + 50.0 * static_cast<double>(k));
     }
     // The points' scenes and cells dump the same way as listed values would.
-    const Config listed = config_with(R"("sweep": {"grid": [
+    const Config listed = axis_config(R"("sweep": {"grid": [
       {"path": "scene.bed.mains", "values": [12, 14, 16, 18]},
       {"path": "scene.mains.tension_N", "values": [150, 200, 250, 300]}]})");
     const Expansion a(c), b(listed);
@@ -109,7 +109,7 @@ TEST_CASE("listed and computed values compare by their values") {
 
 TEST_CASE("Expansion::point: values, scene and hash together, equal to each asked alone") {
     // Ranges on the grid and in the zip, and a list path (friction.mu) that entry 0 leaves unset.
-    const Config c = config_with(R"("sweep": {
+    const Config c = axis_config(R"("sweep": {
       "grid": [{"path": "scene.mains.tension_N", "from": 180, "to": 220, "count": 3}],
       "zip":  [{"path": "scene.mains.diameter_mm", "values": [1.2, 1.3]},
                {"path": "scene.crosses.diameter_mm", "from": 1.2, "to": 1.3, "count": 2}],

@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-RunSummary run_into(const Config& config, const fs::path& dir, unsigned jobs, bool resume = false)
+RunSummary sweep_into(const Config& config, const fs::path& dir, unsigned jobs, bool resume = false)
 {
     RunOptions options;
     options.out_dir = dir;
@@ -68,7 +68,7 @@ TEST_CASE("a run stopped by the stop flag resumes to the uninterrupted result")
 {
     const Config config = small_config();
     ScratchDir whole;
-    run_into(config, whole.path(), 2);
+    sweep_into(config, whole.path(), 2);
 
     ScratchDir dir;
     std::atomic<bool> stop{false};
@@ -110,7 +110,7 @@ TEST_CASE("resume from a truncated partial with a torn last line")
 {
     const Config config = small_config();
     ScratchDir whole;
-    run_into(config, whole.path(), 2);
+    sweep_into(config, whole.path(), 2);
     const std::string points = read_text(whole / "points.csv");
     const std::string field = read_text(whole / "field.csv");
     const std::string curve = read_text(whole / "curve.csv");
@@ -140,7 +140,7 @@ TEST_CASE("resume keeps only the rows that match the expansion")
 {
     const Config config = small_config();
     ScratchDir whole;
-    run_into(config, whole.path(), 2);
+    sweep_into(config, whole.path(), 2);
     const std::string points = read_text(whole / "points.csv");
 
     SUBCASE("a row whose parameter hash differs ends the kept prefix")
@@ -151,7 +151,7 @@ TEST_CASE("resume keeps only the rows that match the expansion")
         const std::string hash = expansion.parameter_hash(4);
         partial.replace(partial.find(hash), hash.size(), "0000000000000000");
         write(partial_path(dir.path(), "points.csv"), partial);
-        const RunSummary resumed = run_into(config, dir.path(), 2, true);
+        const RunSummary resumed = sweep_into(config, dir.path(), 2, true);
         CHECK(resumed.resumed_points == 4);
         CHECK(without_timings(dir / "points.csv") == without_timings(whole / "points.csv"));
     }
@@ -160,23 +160,23 @@ TEST_CASE("resume keeps only the rows that match the expansion")
         const Config other = small_config({"scene.friction.mu=0.3"});
         ScratchDir dir;
         write(partial_path(dir.path(), "points.csv"), cut(points, 10, 0));
-        const RunSummary resumed = run_into(other, dir.path(), 2, true);
+        const RunSummary resumed = sweep_into(other, dir.path(), 2, true);
         CHECK(resumed.resumed_points == 0);
         ScratchDir fresh;
-        run_into(other, fresh.path(), 2);
+        sweep_into(other, fresh.path(), 2);
         check_same_results(fresh.path(), dir.path());
     }
     SUBCASE("a partial of a config that asked for a field and a curve, resumed by one that asks for neither")
     {
         const Config plain = small_config({"scene.output.field=false", "scene.output.curve=false"});
         ScratchDir fresh;
-        run_into(plain, fresh.path(), 2);
+        sweep_into(plain, fresh.path(), 2);
         REQUIRE_FALSE(fs::exists(fresh / "field.csv"));
         ScratchDir dir;
         write(partial_path(dir.path(), "points.csv"), cut(points, 10, 0));
         write(partial_path(dir.path(), "field.csv"), cut_after_point(read_text(whole / "field.csv"), 9, 0));
         write(partial_path(dir.path(), "curve.csv"), cut_after_point(read_text(whole / "curve.csv"), 9, 0));
-        const RunSummary resumed = run_into(plain, dir.path(), 2, true);
+        const RunSummary resumed = sweep_into(plain, dir.path(), 2, true);
         CHECK(resumed.resumed_points == 0);
         CHECK_FALSE(fs::exists(dir / "field.csv"));
         CHECK_FALSE(fs::exists(dir / "curve.csv"));
@@ -187,11 +187,11 @@ TEST_CASE("resume keeps only the rows that match the expansion")
     {
         const Config plain = small_config({"scene.output.field=false", "scene.output.curve=false"});
         ScratchDir fresh;
-        run_into(plain, fresh.path(), 2);
+        sweep_into(plain, fresh.path(), 2);
         ScratchDir dir;
         write(partial_path(dir.path(), "points.csv"), cut(read_text(fresh / "points.csv"), 10, 0));
         write(partial_path(dir.path(), "field.csv"), cut(read_text(whole / "field.csv"), 0, 0));
-        const RunSummary resumed = run_into(plain, dir.path(), 2, true);
+        const RunSummary resumed = sweep_into(plain, dir.path(), 2, true);
         CHECK(resumed.resumed_points == 10);
         CHECK_FALSE(fs::exists(dir / "field.csv"));
         CHECK_FALSE(fs::exists(partial_path(dir.path(), "field.csv")));
@@ -234,7 +234,7 @@ TEST_CASE("resume keeps only the rows that match the expansion")
         fs::copy(whole / "points.csv", dir / "points.csv");
         fs::copy(whole / "field.csv", dir / "field.csv");
         fs::copy(whole / "curve.csv", dir / "curve.csv");
-        const RunSummary resumed = run_into(config, dir.path(), 2, true);
+        const RunSummary resumed = sweep_into(config, dir.path(), 2, true);
         CHECK(resumed.resumed_points == 18);
         check_same_results(whole.path(), dir.path());
         CHECK(fs::exists(dir / "manifest.json"));
@@ -242,7 +242,7 @@ TEST_CASE("resume keeps only the rows that match the expansion")
     SUBCASE("resume into an empty directory is a fresh run")
     {
         ScratchDir dir;
-        const RunSummary resumed = run_into(config, dir / "new", 2, true);
+        const RunSummary resumed = sweep_into(config, dir / "new", 2, true);
         CHECK(resumed.resumed_points == 0);
         check_same_results(whole.path(), dir / "new");
     }

@@ -12,6 +12,7 @@
 // --profile-tolerance sets an adaptive scene's tolerance instead of choosing it.
 
 #include "la_unit.hpp"
+#include "orderings.hpp"
 #include "reference_scenes.hpp"
 #include "summary_table.hpp"
 
@@ -91,6 +92,17 @@ void time_la_unit(benchmark::State& state, const Scene& scene) {
     state.counters["crossings"] = unit.crossings();
 }
 
+/// K_z factorized and solved in an order computed beforehand (orderings.hpp).
+void time_preordered(benchmark::State& state, const Scene& scene, FillOrder order) {
+    PreorderedUnit unit(scene, order);
+    unit.run();
+    for (auto _ : state) {
+        unit.run();
+        benchmark::DoNotOptimize(unit.deflection_mm());
+    }
+    state.counters["factor_entries"] = static_cast<double>(unit.factor_entries());
+}
+
 void time_plan(benchmark::State& state, const Scene& scene, const Plan& plan) {
     // The first point on a bed builds the thread's workspace (topology, pattern, analysis); a
     // sweep pays that once per bed and thread, so it stays outside the timed loop.
@@ -136,6 +148,13 @@ void register_benchmarks(double s2_tolerance, double square_tolerance) {
         add(square_name("la", n), time_la_unit, square_scene(n, false, s2_tolerance));
         add(square_name("normal", n), time_point, square_scene(n, false, s2_tolerance));
         add(square_name("oblique", n), time_point, square_scene(n, true, square_tolerance));
+        const Scene bed = square_scene(n, false, s2_tolerance);
+        add(square_name("order-amd", n), [](benchmark::State& s, const Scene& scene) {
+            time_preordered(s, scene, FillOrder::amd);
+        }, bed);
+        add(square_name("order-nd", n), [](benchmark::State& s, const Scene& scene) {
+            time_preordered(s, scene, FillOrder::nested_dissection);
+        }, bed);
     }
 }
 
@@ -203,6 +222,11 @@ SummaryTable summarise(const CollectingReporter& timings, const ToleranceChoice&
         table.add(format("%dx%d oblique (S2-like)", n, n),
                   format("%.2f LA (%.1f us), %.0f factorizations, error %.1e", oblique / unit, oblique,
                          timings.counter(square_name("oblique", n), "factorizations"), squares.error[i]));
+        table.add(format("%dx%d K_z pre-ordered: AMD / nested dissection", n, n),
+                  format("%.1f / %.1f us, L %.0f / %.0f entries", timings.cpu_us(square_name("order-amd", n)),
+                         timings.cpu_us(square_name("order-nd", n)),
+                         timings.counter(square_name("order-amd", n), "factor_entries"),
+                         timings.counter(square_name("order-nd", n), "factor_entries")));
     }
     const double e_la = fitted_exponent(n_crossings, la_us);
     const double e_normal = fitted_exponent(n_crossings, normal_us);

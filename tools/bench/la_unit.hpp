@@ -14,6 +14,17 @@
 
 namespace stringbed::bench {
 
+/// A scene's z system as the unit factorizes it: K_z at zero in-plane state and F_z.
+struct UnitSystem {
+    std::unique_ptr<StiffnessPattern> pattern;  // the bed's topology and pattern
+    SparseMatrix kz;
+    Vector rhs;
+    int load_node = -1;
+};
+
+/// Builds the scene's bed and its z system. Throws std::invalid_argument when the scene is invalid.
+UnitSystem unit_system(const Scene& scene);
+
 class LaUnit {
 public:
     /// Builds the scene's bed, assembles K_z at zero in-plane state, the load's F_z as the right-
@@ -26,14 +37,11 @@ public:
 
     /// Out-of-plane displacement of the loaded crossing after the last run, mm.
     [[nodiscard]] double deflection_mm() const;
-    [[nodiscard]] int crossings() const { return static_cast<int>(m_rhs.size()); }
+    [[nodiscard]] int crossings() const { return static_cast<int>(m_system.rhs.size()); }
 
 private:
-    std::unique_ptr<StiffnessPattern> m_pattern;  // the assembler keeps a reference to it
-    SparseMatrix m_kz;
-    Vector m_rhs;
+    UnitSystem m_system;
     Vector m_uz;
-    int m_load_node = -1;
     Eigen::SimplicialLDLT<SparseMatrix> m_ldlt;
 };
 

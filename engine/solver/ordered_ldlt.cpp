@@ -4,15 +4,19 @@
 
 namespace stringbed {
 
-void OrderedLdlt::analyze(const Matrix& pattern) {
+OrderedLdlt::Permutation OrderedLdlt::elimination_order(const Matrix& pattern) {
     // The ordering SimplicialLDLT<Matrix, Lower, AMDOrdering<int>> computes: AMD on the full
     // symmetric pattern, which yields the inverse permutation.
-    {
-        Matrix full;
-        full = pattern.selfadjointView<Eigen::Lower>();
-        Eigen::AMDOrdering<int> amd;
-        amd(full, m_pinv);
-    }
+    Matrix full;
+    full = pattern.selfadjointView<Eigen::Lower>();
+    Permutation inverse;
+    Eigen::AMDOrdering<int> amd;
+    amd(full, inverse);
+    return inverse;
+}
+
+void OrderedLdlt::analyze(const Matrix& pattern) {
+    m_pinv = elimination_order(pattern);
     m_p = m_pinv.inverse();
     // P A P^T with every value replaced by its position in `pattern`, so that each entry of the
     // permuted upper triangle says where it comes from.

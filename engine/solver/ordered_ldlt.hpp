@@ -19,6 +19,12 @@ class OrderedLdlt {
 public:
     using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
+    using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+
+    /// The AMD order `analyze` uses for a symmetric pattern (lower triangle read): entry k of its
+    /// indices() is the node eliminated k-th (Eigen's inverse permutation P^-1).
+    [[nodiscard]] static Permutation elimination_order(const Matrix& pattern);
+
     /// Orders a symmetric pattern (both triangles stored; the lower one is read) by AMD and
     /// analyses P A P^T.
     void analyze(const Matrix& pattern);
@@ -39,7 +45,7 @@ public:
 
 private:
     bool m_analyzed = false;
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> m_p, m_pinv;
+    Permutation m_p, m_pinv;
     Matrix m_permuted;            ///< upper triangle of P A P^T
     std::vector<int> m_from;      ///< m_permuted's value k is a's value m_from[k]
     Eigen::SimplicialLDLT<Matrix, Eigen::Upper, Eigen::NaturalOrdering<int>> m_ldlt;

@@ -145,16 +145,16 @@ void register_benchmarks(double s2_tolerance, double square_tolerance) {
     add("point/S3", time_point, scene_s3());
     add("scheme/S3", time_scheme, scene_s3());
     for (const int n : square_sizes) {
-        add(square_name("la", n), time_la_unit, square_scene(n, false, s2_tolerance));
-        add(square_name("normal", n), time_point, square_scene(n, false, s2_tolerance));
+        const Scene normal = square_scene(n, false, s2_tolerance);
+        add(square_name("la", n), time_la_unit, normal);
+        add(square_name("normal", n), time_point, normal);
         add(square_name("oblique", n), time_point, square_scene(n, true, square_tolerance));
-        const Scene bed = square_scene(n, false, s2_tolerance);
         add(square_name("order-amd", n), [](benchmark::State& s, const Scene& scene) {
             time_preordered(s, scene, FillOrder::amd);
-        }, bed);
+        }, normal);
         add(square_name("order-nd", n), [](benchmark::State& s, const Scene& scene) {
             time_preordered(s, scene, FillOrder::nested_dissection);
-        }, bed);
+        }, normal);
     }
 }
 

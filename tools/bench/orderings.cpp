@@ -1,6 +1,6 @@
 #include "orderings.hpp"
 
-#include <Eigen/OrderingMethods>
+#include "engine/solver/ordered_ldlt.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -45,13 +45,8 @@ std::vector<int> fill_order(const Topology& topology, const SparseMatrix& kz, Fi
         dissect(topology, std::move(all), eliminated);
         return eliminated;
     }
-    // As OrderedLdlt: AMD on the full symmetric pattern gives the inverse permutation.
-    SparseMatrix full;
-    full = kz.selfadjointView<Eigen::Lower>();
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
-    Eigen::AMDOrdering<int> amd;
-    amd(full, inverse);
-    eliminated.assign(inverse.indices().data(), inverse.indices().data() + inverse.size());
+    const OrderedLdlt::Permutation amd = OrderedLdlt::elimination_order(kz);
+    eliminated.assign(amd.indices().data(), amd.indices().data() + amd.size());
     return eliminated;
 }
 

@@ -3,6 +3,7 @@
 #include "dotted_path.hpp"
 
 #include <cmath>
+#include <map>
 #include <regex>
 #include <set>
 #include <stdexcept>
@@ -18,7 +19,7 @@ const std::set<std::string, std::less<>>& known_keywords() {
         "$schema", "$id", "$defs", "$ref", "title", "description", "default",
         "type", "enum", "const", "minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum",
         "minLength", "maxLength", "pattern", "items", "minItems", "maxItems", "properties", "required",
-        "additionalProperties", "oneOf", "anyOf", "allOf", "if", "then", "else"};
+        "additionalProperties", "oneOf", "anyOf", "allOf", "not", "if", "then", "else"};
     return keywords;
 }
 
@@ -42,7 +43,7 @@ json resolve(const json& node, const json& root, int depth) {
             json properties = json::object();
             for (const auto& [name, child] : value.items()) properties[name] = resolve(child, root, depth);
             out[key] = std::move(properties);
-        } else if (key == "items" || key == "if" || key == "then" || key == "else" ||
+        } else if (key == "items" || key == "not" || key == "if" || key == "then" || key == "else" ||
                    (key == "additionalProperties" && value.is_object())) {
             out[key] = resolve(value, root, depth);
         } else if (key == "oneOf" || key == "anyOf" || key == "allOf") {
@@ -126,15 +127,44 @@ void normalise_number(json& value, const json& types) {
 }
 
 /// The keys each branch of a oneOf/anyOf requires; none when a branch requires none, or (with
-/// `only_required`) asks for anything besides.
+/// `only_required`) asks for anything besides, other than a "not" (the form's exclusion of the
+/// other forms' keys).
 std::vector<std::vector<std::string>> required_sets(const json& branches, bool only_required) {
     std::vector<std::vector<std::string>> sets;
     for (const auto& branch : branches) {
         const auto required = branch.find("required");
-        if (required == branch.end() || required->empty() || (only_required && branch.size() != 1)) return {};
+        const std::size_t others = branch.size() - (branch.contains("not") ? 1 : 0);
+        if (required == branch.end() || required->empty() || (only_required && others != 1)) return {};
         sets.emplace_back(required->begin(), required->end());
     }
     return sets;
+}
+
+/// The keys of `value` that mark alternatives of a oneOf whose branches only name required keys
+/// (a key only one alternative names), "mains and main_offsets_mm", when they mark more than
+/// one; empty otherwise.
+std::string mixed_forms(const json& value, const json& branches) {
+    if (!value.is_object()) return {};
+    const auto sets = required_sets(branches, true);
+    std::map<std::string, int, std::less<>> named;
+    for (const auto& keys : sets)
+        for (const auto& key : keys) ++named[key];
+    std::vector<std::string> present;
+    std::size_t forms = 0;
+    for (const auto& keys : sets) {
+        bool any = false;
+        for (const auto& key : keys)
+            if (named[key] == 1 && value.contains(key)) {
+                present.push_back(key);
+                any = true;
+            }
+        forms += any ? 1 : 0;
+    }
+    if (forms < 2) return {};
+    std::string text;
+    for (std::size_t k = 0; k < present.size(); ++k)
+        text += (k == 0 ? "" : k + 1 == present.size() ? " and " : ", ") + present[k];
+    return text;
 }
 
 /// A oneOf/anyOf whose branches only name required keys reads best as a list of alternatives:
@@ -319,6 +349,12 @@ void Schema::check_node(json& value, const json& node, const std::string& pointe
     }
     if (auto all = node.find("allOf"); all != node.end())
         for (const auto& branch : *all) check(value, branch, pointer, out);
+    if (auto excluded = node.find("not"); excluded != node.end()) {
+        json probe = value;  // like a condition: it neither reports nor fills in
+        std::vector<Diagnostic> ignored;
+        check(probe, *excluded, pointer, ignored);
+        if (ignored.empty()) fail("matches a form it must not (" + excluded->dump() + ")", pointer);
+    }
     if (auto condition = node.find("if"); condition != node.end()) {
         json probe = value;  // the condition decides; it neither reports nor fills in
         std::vector<Diagnostic> ignored;
@@ -349,7 +385,9 @@ void Schema::check_node(json& value, const json& node, const std::string& pointe
         }
         const std::string listed = alternatives(*branches);
         if (passing == 0 || (exactly_one && passing > 1)) {
-            if (!listed.empty()) {
+            if (const std::string mixed = mixed_forms(value, *branches); exactly_one && !mixed.empty()) {
+                fail("has " + mixed + ", keys of different forms: must have exactly one of: " + listed, pointer);
+            } else if (!listed.empty()) {
                 fail(std::string(exactly_one ? "must have exactly one of: " : "must have one of: ") + listed, pointer);
             } else if (passing > 1) {
                 fail("matches more than one of the " + std::to_string(branches->size()) + " alternatives", pointer);

@@ -9,7 +9,7 @@
 /// (ECMAScript, only on strings within their maxLength: the schema gives every patterned string
 /// one), items,
 /// minItems, maxItems, properties, required, additionalProperties (false or a schema), oneOf,
-/// anyOf, allOf, if/then/else, default, local $ref into $defs; title, description, $schema, $id and $defs are
+/// anyOf, allOf, not, if/then/else, default, local $ref into $defs; title, description, $schema, $id and $defs are
 /// annotations. A schema that uses any other keyword is refused when loaded, so a new keyword
 /// cannot be silently ignored.
 

@@ -126,6 +126,26 @@ TEST_CASE("bed keys: each shape takes its own, with the nearest name for a typo"
     const auto strings = problems_of(with_bed(R"("shape": "ellipse", "length_mm": 300, "width_mm": 240,
         "mains": 3, "main_spacing_mm": 10, "main_offsets_mm": [0], "crosses": 3, "cross_spacing_mm": 10)"));
     CHECK(contains(problem_at(strings, "/scene/bed").message, "must have exactly one of: mains, main_spacing_mm | main_offsets_mm"));
+    // A key of the other form beside a whole form is refused too: the builder would leave it unused.
+    const auto stray_count = problems_of(with_bed(R"("shape": "ellipse", "length_mm": 300, "width_mm": 240,
+        "main_offsets_mm": [-10, 0, 10], "mains": 7, "crosses": 3, "cross_spacing_mm": 10)"));
+    REQUIRE(stray_count.size() == 1);
+    CHECK(problem_at(stray_count, "/scene/bed").message ==
+          "has mains and main_offsets_mm, keys of different forms: must have exactly one of: mains, main_spacing_mm | "
+          "main_offsets_mm");
+    const auto stray_spacing = problems_of(with_bed(R"("shape": "ellipse", "length_mm": 300, "width_mm": 240,
+        "mains": 3, "main_spacing_mm": 10, "crosses": 3, "cross_spacing_mm": 10, "cross_offsets_mm": [0])"));
+    CHECK(contains(problem_at(stray_spacing, "/scene/bed").message,
+                   "has crosses, cross_spacing_mm and cross_offsets_mm, keys of different forms"));
+    const auto stray_size = problems_of(with_bed(R"("shape": "ellipse", "length_mm": 300, "width_mm": 240,
+        "head_sq_in": 100, "mains": 3, "main_spacing_mm": 10, "crosses": 3, "cross_spacing_mm": 10)"));
+    CHECK(contains(problem_at(stray_size, "/scene/bed").message,
+                   "has length_mm, width_mm and head_sq_in, keys of different forms: must have exactly one of: "
+                   "length_mm, width_mm | head_sq_in, length_over_width"));
+    const auto stray_length = problems_of(with_bed(R"("shape": "superellipse", "exponent": 2.2, "head_sq_in": 100,
+        "length_over_width": 1.33, "length_mm": 320, "mains": 3, "main_spacing_mm": 10, "crosses": 3,
+        "cross_spacing_mm": 10)"));
+    CHECK(contains(problem_at(stray_length, "/scene/bed").message, "has length_mm, head_sq_in and length_over_width"));
 }
 
 TEST_CASE("a head the numbers cannot make is a diagnostic at /scene/bed, with head_bed's reason") {

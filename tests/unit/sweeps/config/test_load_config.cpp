@@ -101,9 +101,18 @@ TEST_CASE("an axis needs exactly one of values, from/to/step, from/to/count") {
       {"path": "scene.load.force_N"},
       {"path": "scene.load.angle_deg", "values": [1], "from": 0, "to": 1, "step": 1},
       {"path": "scene.model.alpha", "from": 0.5, "to": 0.7, "step": 0.1, "count": 3}]},)"));
-    for (const char* p : {"/sweep/grid/0", "/sweep/grid/1", "/sweep/grid/2"})
-        CHECK(problem_at(problems, p).message ==
-              "must have exactly one of: values | from, to, step | from, to, count");
+    const std::string forms = "must have exactly one of: values | from, to, step | from, to, count";
+    CHECK(problem_at(problems, "/sweep/grid/0").message == forms);
+    // Keys of two forms: named, whether the second form is whole or not.
+    CHECK(problem_at(problems, "/sweep/grid/1").message == "has values and step, keys of different forms: " + forms);
+    CHECK(problem_at(problems, "/sweep/grid/2").message == "has step and count, keys of different forms: " + forms);
+    for (const char* axis : {R"({"path": "scene.load.angle_deg", "values": [1], "step": 1})",
+                             R"({"path": "scene.load.angle_deg", "values": [1], "count": 2})"})
+        CHECK(contains(problem_at(problems_of(specimen(std::string(R"("sweep": {"grid": [)") + axis + "]},")),
+                                  "/sweep/grid/0").message, "keys of different forms: " + forms));
+    // Part of a range beside the values: the values alone would run, and the range be ignored.
+    CHECK(problem_at(problems_of(specimen(R"("sweep": {"grid": [
+      {"path": "scene.load.angle_deg", "values": [1], "from": 0, "to": 1}]},)")), "/sweep/grid/0").message == forms);
 }
 
 TEST_CASE("zip axes of unequal length, repeated and nested paths, repeated values are errors") {

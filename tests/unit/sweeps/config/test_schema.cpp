@@ -37,6 +37,23 @@ TEST_CASE("a keyword outside the subset is refused when the schema loads") {
     CHECK_NOTHROW(Schema(json::parse(R"({"$defs": {"n": {"type": "number"}}, "properties": {"a": {"$ref": "#/$defs/n"}}})")));
 }
 
+TEST_CASE("not: a value that matches the excluded schema is refused, one that does not passes") {
+    const Schema schema(json::parse(R"({"type": "object", "not": {"anyOf": [{"required": ["a"]}, {"required": ["b"]}]}})"));
+    const auto problems = [&](const char* text) {
+        json value = json::parse(text);
+        std::vector<Diagnostic> out;
+        schema.check(value, schema.root(), "", out);
+        return out;
+    };
+    CHECK(problems(R"({"c": 1})").empty());
+    CHECK(problems(R"({})").empty());
+    for (const char* text : {R"({"a": 1})", R"({"b": 1, "c": 1})"}) {
+        const auto out = problems(text);
+        REQUIRE(out.size() == 1);
+        CHECK(contains(out[0].message, "matches a form it must not"));
+    }
+}
+
 TEST_CASE("a wrong type names the pointer, the expected type and what was found") {
     const auto problems = problems_of(specimen("", R"("at": {"main": 8, "cross": 8}, "force_N": "100")"));
     const auto d = problem_at(problems, "/scene/load/force_N");

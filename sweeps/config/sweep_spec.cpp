@@ -329,7 +329,7 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
                                           " (swept: " + listed + ")"});
     };
     const std::vector<std::string> columns = points_header(swept);
-    std::map<std::string, std::string> names;
+    std::map<std::string, std::pair<std::string, std::string>> names;  // folded name -> where, name
     static constexpr std::array<const char*, 5> fields = {"name", "value", "rows", "columns", "reduce"};
     const json& block = document["tables"];
     if (!block.is_array()) return tables;
@@ -347,11 +347,16 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
         spec.rows = t.at("rows").get<std::string>();
         spec.columns = t.at("columns").get<std::string>();
         spec.reduce = t.at("reduce").get<std::string>();
-        if (const auto [first, inserted] = names.emplace(spec.name, where); !inserted)
-            out.push_back({where + "/name", 0, 0, "table \"" + spec.name + "\" is also declared at " + first->second});
+        // Names are compared as a file system that ignores case would: "Points" is points.csv there.
+        if (const auto [first, inserted] = names.try_emplace(folded_stem(spec.name), where, spec.name); !inserted) {
+            const auto& [at, name] = first->second;
+            out.push_back({where + "/name", 0, 0,
+                           "table \"" + spec.name + "\" is also declared at " + at +
+                               (name == spec.name ? "" : " as \"" + name + "\" (one file where case is ignored)")});
+        }
         for (const std::string_view own : run_file_stems)
-            if (spec.name == own)
-                out.push_back({where + "/name", 0, 0, "\"" + spec.name + "\" is taken by the file " + spec.name +
+            if (folded_stem(spec.name) == own)
+                out.push_back({where + "/name", 0, 0, "\"" + spec.name + "\" is taken by the file " + std::string(own) +
                                                           ".csv that a run writes itself"});
         if (std::find(columns.begin(), columns.end(), spec.value) == columns.end()) {
             out.push_back({where + "/value", 0, 0, "\"" + spec.value + "\" is not a column of points.csv" +

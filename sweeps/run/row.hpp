@@ -49,6 +49,15 @@ inline constexpr std::array<std::string_view, 4> curve_columns{"point", "step", 
 /// The stems of the CSV files a run writes itself (STEM.csv), which no table may take.
 inline constexpr std::array<std::string_view, 4> run_file_stems{"points", "summary", "field", "curve"};
 
+/// A file name stem as a file system that ignores case sees it ("Points" and "points" name one
+/// file on macOS and Windows), for comparing table names with each other and with run_file_stems.
+[[nodiscard]] inline std::string folded_stem(std::string_view stem) {
+    std::string folded(stem);
+    for (char& c : folded)
+        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    return folded;
+}
+
 /// 1 N/mm in lb/in: 25.4 mm per inch over 4.4482216152605 N per pound-force (exact definitions).
 [[nodiscard]] double to_lb_per_in(double stiffness_N_per_mm);
 

@@ -305,14 +305,14 @@ void check_names(const std::vector<TableSpec>& tables)
             table.name == "." || table.name == ".." || table.name.front() == '.') {
             throw std::runtime_error(where + "name must be a plain file name stem");
         }
-        if (std::find(run_file_stems.begin(), run_file_stems.end(), table.name) != run_file_stems.end()) {
-            throw std::runtime_error(where + "name is taken by the file " + table.name +
-                                     ".csv a run writes itself");
+        const std::string folded = folded_stem(table.name);
+        if (std::find(run_file_stems.begin(), run_file_stems.end(), folded) != run_file_stems.end()) {
+            throw std::runtime_error(where + "name is taken by the file " + folded + ".csv a run writes itself");
         }
-        if (std::find(seen.begin(), seen.end(), table.name) != seen.end()) {
+        if (std::find(seen.begin(), seen.end(), folded) != seen.end()) {
             throw std::runtime_error(where + "name is used by two tables");
         }
-        seen.push_back(table.name);
+        seen.push_back(folded);
         if (std::find(std::begin(reduces), std::end(reduces), table.reduce) == std::end(reduces)) {
             throw std::runtime_error(where + "reduce must be one of mean, min, max, sum, count; got \"" +
                                      table.reduce + "\"");

@@ -7,6 +7,8 @@
 #include "sweeps/run/partial_file.hpp"
 #include "sweeps/table/csv.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +22,8 @@ int bed_command(const BedArgs& args) {
     const sweeps::Expansion expansion(*config);
     if (args.point >= expansion.size()) {
         report_error("--point " + std::to_string(args.point) + ": the sweep has " +
-                     std::to_string(expansion.size()) + " points");
+                     std::to_string(expansion.size()) + (expansion.size() == 1 ? " point" : " points") +
+                     ", numbered from 0");
         return exit_usage;
     }
     // Only the bed: a point whose load misses it (a head map's corners) still has one to draw.
@@ -49,13 +52,20 @@ int bed_command(const BedArgs& args) {
         return exit_usage;
     }
     std::error_code ignored;
+    if (std::filesystem::is_directory(out, ignored)) {
+        report_error("--out " + args.out + ": expected a file name, got a folder");
+        return exit_usage;
+    }
     const std::filesystem::file_status status = std::filesystem::symlink_status(out, ignored);
     if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
         // A link, a pipe or a device (/dev/stdout) is written through, not replaced.
+        errno = 0;
         std::ofstream through(out, std::ios::binary);
         through << text;
-        if (!through.flush()) {
-            report_error("cannot write " + args.out);
+        through.close();
+        if (through.fail()) {
+            const int reason = errno;  // what the failed open, write or close left
+            report_error("cannot write " + args.out + (reason != 0 ? ": " + std::string(std::strerror(reason)) : ""));
             return exit_io;
         }
         return exit_ok;

@@ -74,7 +74,8 @@ int main(int argc, char** argv)
     add_config_options(*run_cmd, run.config, true);
     run_cmd->add_option("--out", run.out_dir, "Output directory (default: results/runs/<config name>)")
         ->check(non_empty_check());
-    run_cmd->add_option("--jobs", run.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1u, 4096u));
+    run_cmd->add_option("--jobs", run.jobs, "Worker threads (default: all cores)")
+        ->check(count_check(true))->check(CLI::Range(1u, 4096u));
     run_cmd->add_flag("--resume", run.resume, "Continue an interrupted run in --out");
     run_cmd->add_option("--shard", run.shard, "Run shard K of N (K/N, 0 <= K < N) or the Slurm array task (slurm)");
 
@@ -86,7 +87,7 @@ int main(int argc, char** argv)
     CLI::App* plan_cmd = app.add_subcommand("plan", "Show the axes, the points and an estimated run time");
     add_config_options(*plan_cmd, plan.config, true);
     plan_cmd->add_option("--jobs", plan.jobs, "Threads the estimate assumes (default: all cores)")
-        ->check(CLI::Range(1u, 4096u));
+        ->check(count_check(true))->check(CLI::Range(1u, 4096u));
 
     CompareArgs compare;
     CLI::App* compare_cmd = app.add_subcommand("compare", "Compare two result files or directories");

@@ -20,14 +20,18 @@ namespace stringbed::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
+std::atomic<bool> g_stderr_is_terminal{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
 
 extern "C" void on_stop_signal(int signal_number)
 {
     g_stop.store(true);
+    // On a terminal the progress line is open: end it first.
     constexpr char message[] =
         "\nstringbed: stopping: finishing the points in flight (send the signal again to abort)\n";
-    [[maybe_unused]] const auto written = ::write(STDERR_FILENO, message, sizeof message - 1);
+    const bool terminal = g_stderr_is_terminal.load();
+    [[maybe_unused]] const auto written =
+        ::write(STDERR_FILENO, message + (terminal ? 0 : 1), sizeof message - (terminal ? 1 : 2));
     std::signal(signal_number, SIG_DFL);  // a second signal ends the process at once
 }
 
@@ -37,6 +41,7 @@ public:
     StopSignals()
     {
         g_stop.store(false);
+        g_stderr_is_terminal.store(::isatty(STDERR_FILENO) == 1);
         struct sigaction action {};
         action.sa_handler = on_stop_signal;
         sigemptyset(&action.sa_mask);

@@ -256,6 +256,15 @@ TEST_CASE("tables: rows and columns must be swept, names unique") {
     CHECK(problem_at(problems, "/tables/1/columns").message == "rows and columns are the same parameter");
     CHECK(contains(problem_at(problems, "/tables/2/name").message, "must match the pattern"));
     CHECK(contains(problem_at(problems, "/tables/2/reduce").message, "\"mean\", \"min\", \"max\", \"sum\", \"count\""));
+    // Where a file system ignores case, "Points" is points.csv and "K" is k.csv.
+    const auto folded = problems_of(specimen(sweep + R"("tables": [
+      {"name": "k", "value": "stiffness_N_per_mm", "rows": "scene.load.angle_deg"},
+      {"name": "K", "value": "stiffness_N_per_mm", "rows": "scene.load.angle_deg"},
+      {"name": "Points", "value": "stiffness_N_per_mm", "rows": "scene.load.angle_deg"}],)"));
+    CHECK(problem_at(folded, "/tables/1/name").message ==
+          "table \"K\" is also declared at /tables/0 as \"k\" (one file where case is ignored)");
+    CHECK(problem_at(folded, "/tables/2/name").message ==
+          "\"Points\" is taken by the file points.csv that a run writes itself");
 }
 
 TEST_CASE("tables: a value must be a numeric column unless the table counts") {

@@ -11,6 +11,25 @@ function(stringbed_add_tests name)
   doctest_discover_tests(${name} ADD_LABELS 1)
 endfunction()
 
+# Debian's python3 packages (python3-numpy, python3-matplotlib) are installed for /usr/bin/python3;
+# a python3 found earlier in PATH (a virtualenv, pyenv) may lack them. Sets VAR to the first
+# interpreter that imports MODULES (e.g. "matplotlib, numpy"), or to python3 with a warning, so
+# that the tests that need them fail on the missing module (tools/setup.sh installs it).
+function(stringbed_find_python var modules)
+  find_program(stringbed_path_python3 NAMES python3)
+  foreach(candidate /usr/bin/python3 ${stringbed_path_python3})
+    if(EXISTS "${candidate}")
+      execute_process(COMMAND "${candidate}" -c "import ${modules}" RESULT_VARIABLE imports OUTPUT_QUIET ERROR_QUIET)
+      if(imports EQUAL 0)
+        set(${var} "${candidate}" PARENT_SCOPE)
+        return()
+      endif()
+    endif()
+  endforeach()
+  message(WARNING "no python3 imports ${modules}: the tests that need them will fail (run tools/setup.sh)")
+  set(${var} python3 PARENT_SCOPE)
+endfunction()
+
 add_subdirectory(unit)
 add_subdirectory(convergence)
 foreach(kind cli schema reference stability bad_inputs faults slurm plot fuzz sanitizers)

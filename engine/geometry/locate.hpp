@@ -49,7 +49,7 @@ struct BedPoint {
 /// main end. The centre is the middle of that box (for head_bed the outline's centre (a, b), up
 /// to rounding; for rectangle_bed the frame's centre); top and bottom lie at the centre's x,
 /// off_centre_fraction of half the y extent above and below (for head_bed the half extent is the
-/// half chord of the main nearest the centre line, within 0.2% of b for the presets).
+/// half chord of the main nearest the centre line, within 0.1% of b for the presets).
 /// Requires a bed with at least one main and one cross.
 BedPoint named_point(const BedGeometry& bed, NamedPosition position);
 

@@ -28,3 +28,12 @@ endforeach()
 add_test(NAME reference.closed_forms
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_closed_forms.sh ${PROJECT_SOURCE_DIR}/results/reference)
 set_tests_properties(reference.closed_forms PROPERTIES LABELS reference)
+
+# The committed results of the oblique specimen against a second implementation of the paper's
+# scheme (numpy), which shares no code with the engine: nothing has a closed form there.
+stringbed_find_python(stringbed_numpy_python "numpy")
+add_test(NAME reference.paper_scheme_independent
+  COMMAND ${stringbed_numpy_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_paper_scheme.py
+          ${PROJECT_SOURCE_DIR}/configs/reference/specimen-oblique.json
+          ${PROJECT_SOURCE_DIR}/results/reference/specimen-oblique)
+set_tests_properties(reference.paper_scheme_independent PROPERTIES LABELS reference TIMEOUT 120)

@@ -23,8 +23,8 @@ if(STRINGBED_FUZZ)
 else()
   add_test(NAME fuzz.config
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_test.sh
-                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz-build 45)
-  # Builds with two jobs, then fuzzes on one core: give it the machine's two.
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz-build 25)
+  # Builds with two jobs, then fuzzes with two processes: give it the machine's two.
   set_tests_properties(fuzz.config PROPERTIES LABELS fuzz TIMEOUT 600 PROCESSORS 2
                        SKIP_RETURN_CODE 77)
 endif()

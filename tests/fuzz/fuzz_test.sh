@@ -43,8 +43,9 @@ done
 /usr/bin/python3 "$here/make_dict.py" "$src/configs/schema/stringbed.schema.json" "$build/config.dict"
 
 code=0
+# Two fuzzing processes (libFuzzer's fork mode), one per core, sharing the corpus.
 "$build/tests/fuzz/config_fuzz" "$corpus" \
-    -dict="$build/config.dict" \
+    -fork=2 -dict="$build/config.dict" \
     -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 \
     -artifact_prefix="$artifacts/" -print_final_stats=1 >"$build/fuzz.log" 2>&1 || code=$?
 t2=$(date +%s)

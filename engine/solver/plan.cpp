@@ -1,12 +1,13 @@
 #include "plan.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace stringbed {
 
 namespace {
 bool has_in_plane_load(const Scene& scene) {
-    return scene.load.force_N != 0.0 && std::sin(scene.load.angle_deg * M_PI / 180.0) != 0.0;
+    return scene.load.force_N != 0.0 && std::sin(scene.load.angle_deg * std::numbers::pi / 180.0) != 0.0;
 }
 }  // namespace
 

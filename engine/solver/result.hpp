@@ -51,7 +51,7 @@ struct Result {
     double max_slide_mm = nan;        ///< largest |u_x| or |u_y| of any crossing
     int slipped = 0;                  ///< crossings whose |u_x| or |u_y| exceeds slip_mm
     int crossings = 0;
-    int increments = 0;      ///< load steps taken
+    int increments = 0;      ///< load steps: paper, its increments; adaptive, the pieces of the in-plane trace plus the accepted quadrature intervals
     int factorizations = 0;  ///< numerical factorizations of any system
     int solves = 0;          ///< solves with an existing factorization
     double residual = nan;   ///< largest relative residual |K du - df| / |df| of the systems solved

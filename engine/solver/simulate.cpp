@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <memory>
 #include <sstream>
 
@@ -53,7 +54,7 @@ void drop_full_load_results(Result& r) {
 
 void finish(const Scene& scene, const Plan& plan, const Topology& t, int load_node,
             const LoadPathState& s, Result& r) {
-    const double f_z = scene.load.force_N * std::cos(scene.load.angle_deg * M_PI / 180.0);
+    const double f_z = scene.load.force_N * std::cos(scene.load.angle_deg * std::numbers::pi / 180.0);
     r.deflection_mm = s.uz[load_node];
     r.stiffness_N_per_mm = f_z / r.deflection_mm;
     r.max_slide_mm = 0.0;
@@ -181,7 +182,7 @@ Result simulate(const Scene& scene, const Plan& plan) {
     r.plan = plan.describe(scene);
     const Assembler assembler(*workspace.pattern, scene);
     const Vector weights = load_weights(topology, scene.load, load_node);
-    const double theta = scene.load.angle_deg * M_PI / 180.0;
+    const double theta = scene.load.angle_deg * std::numbers::pi / 180.0;
     const LoadVectors load{scene.load.force_N * std::sin(theta) * weights,
                            Vector::Zero(topology.node_count()),
                            scene.load.force_N * std::cos(theta) * weights};

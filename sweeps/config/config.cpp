@@ -14,6 +14,8 @@
 #include <set>
 #include <thread>
 
+#include <sched.h>
+
 namespace stringbed::sweeps {
 
 namespace {
@@ -118,7 +120,15 @@ std::string sweep_source(const Config& config, std::size_t points, std::size_t i
 /// are built on all cores (a sweep's loading is otherwise work for one thread while the others
 /// wait) and their problems gathered in point order, so the report does not depend on how the
 /// points were shared.
-void check_points(const Config& config, std::vector<Diagnostic>& out) {
+/// The CPUs this process may run on (its affinity mask: a Slurm task's, a taskset's).
+std::size_t usable_cpus() {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) == 0) return static_cast<std::size_t>(std::max(1, CPU_COUNT(&set)));
+    return std::max(1U, std::thread::hardware_concurrency());
+}
+
+void check_points(const Config& config, std::size_t max_threads, std::vector<Diagnostic>& out) {
     const Expansion expansion(config);
     struct Seen {
         std::size_t first = 0;
@@ -163,10 +173,11 @@ void check_points(const Config& config, std::vector<Diagnostic>& out) {
         }
     };
     // Plain threads, joined before the outcomes are read: a few hundred points each at least.
-    const std::size_t threads =
-        std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::max<std::size_t>(1, n / 512));
-    std::vector<std::thread> helpers;
+    // The errors outlive the threads: a thread that cannot start leaves the others joined (by
+    // jthread) before anything they write to is gone.
+    const std::size_t threads = std::clamp<std::size_t>(max_threads, 1, std::max<std::size_t>(1, n / 512));
     std::vector<std::exception_ptr> errors(threads);
+    std::vector<std::jthread> helpers;
     for (std::size_t t = 1; t < threads; ++t)
         helpers.emplace_back([&, t] {
             try {
@@ -317,7 +328,7 @@ Config load_config(std::string_view text, std::string_view source, const LoadOpt
         document.erase("description");
         config.name = document.at("name").get<std::string>();
         config.document = document;
-        check_points(config, problems);
+        check_points(config, options.threads > 0 ? options.threads : usable_cpus(), problems);
     }
     if (!problems.empty()) {
         for (auto& d : problems) {

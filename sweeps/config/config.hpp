@@ -90,6 +90,7 @@ struct LoadOptions {
     std::vector<std::string> sets;      ///< "PATH=VALUE" overrides, applied before validation
     std::size_t max_points = 1000000;   ///< a sweep with more points is refused ...
     bool allow_large = false;           ///< ... unless this is set
+    std::size_t threads = 0;            ///< threads that check the points' scenes (0: the CPUs the process may use)
 };
 
 /// Parses and checks a config. Throws ConfigError listing every problem found.

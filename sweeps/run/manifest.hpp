@@ -23,7 +23,7 @@ struct Manifest {
     std::string tool_version;
     std::string started_utc;    ///< ISO 8601, e.g. "2026-12-12T15:04:05Z"
     std::string finished_utc;
-    unsigned threads = 0;       ///< worker threads (0 for a merge)
+    unsigned threads = 0;       ///< worker threads (for a merge, the sum over its shards)
     std::size_t total_points = 0;  ///< points of the whole sweep
     std::size_t points = 0;        ///< rows in this directory's points.csv
     std::size_t failures = 0;      ///< rows whose status is not "ok"

@@ -140,6 +140,24 @@ void PartialFile::publish()
     // The data reached the disk with fsync; closing a synced descriptor cannot lose it.
     close_quietly();
     m_partial.clear();  // published: nothing left to discard
+    // The rename is an entry of the directory: sync that too, so that after a power loss the
+    // files a run published are there in the order it published them (manifest.json last).
+    sync_directory(m_final.has_parent_path() ? m_final.parent_path() : std::filesystem::path("."));
+}
+
+void sync_directory(const std::filesystem::path& dir)
+{
+    const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) {
+        fail(dir, "open", errno);
+    }
+    // A file system that cannot sync a directory (EINVAL) keeps its entries as it keeps them.
+    const int synced = ::fsync(fd);
+    const int error = errno;
+    ::close(fd);
+    if (synced != 0 && error != EINVAL) {
+        fail(dir, "sync", error);
+    }
 }
 
 void PartialFile::commit()

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// Files that appear whole or not at all. A file NAME in DIR is written as DIR/.NAME.partial,
-/// every append reaches the operating system at once (a crash loses at most the row being
-/// written), and commit() syncs it and renames it to DIR/NAME.
+/// every append reaches the operating system at once (a crash of the process loses nothing
+/// appended; what the runner has not appended yet is its own), and commit() syncs it, renames it
+/// to DIR/NAME and syncs DIR, so that the rename survives a power loss too.
 
 #include <cstdint>
 #include <filesystem>
@@ -25,6 +26,10 @@ public:
 /// Writes all of `data` to the open descriptor `fd` (retrying short writes and EINTR).
 /// Throws IoError naming `path` on failure (a full disk: "No space left on device").
 void write_all(int fd, std::string_view data, const std::filesystem::path& path);
+
+/// fsync of a directory, which makes the renames and creations in it durable. Throws IoError; a
+/// file system that cannot sync a directory (EINVAL) is left as it is.
+void sync_directory(const std::filesystem::path& dir);
 
 /// Another process holds the partial file open for writing (a second run into the same directory).
 class OutputBusy : public std::runtime_error {
@@ -55,7 +60,8 @@ public:
     void append(std::string_view data);
     /// fsync: the partial file is whole on disk. It stays open and locked. Throws IoError.
     void sync();
-    /// Renames the synced partial file to its final name, then closes it. Throws IoError.
+    /// Renames the synced partial file to its final name, closes it and syncs the directory.
+    /// Throws IoError.
     void publish();
     /// sync, then publish.
     void commit();

@@ -197,8 +197,9 @@ struct PointRows {
     double wall_ms = 0.0;
 };
 
-/// Fills `rows` with the record's text, reusing the strings' storage: a slot's buffers are
-/// allocated once and never freed by another thread than the one that made them grow.
+/// Fills `rows` with the record's text, reusing the strings' storage: a slot's buffers grow to
+/// the longest rows they have held and are not freed until the sweep ends, whichever worker
+/// fills them next.
 void format_rows(const PointRecord& record, PointRows& rows)
 {
     const std::vector<std::string> fields = points_fields(record);

@@ -11,8 +11,9 @@
 ///   thread of up to 32 consecutive points, as many as take about a millisecond (single points
 ///   when points are slow, in a small sweep and towards the end).
 /// - Every per-point step runs on the worker threads, the rows' text included; the one in-order
-///   stage only appends each point's bytes to its files (in writes of a few dozen rows, at least
-///   every 200 ms, a point's field and curve rows before its row of points.csv) and its cells to
+///   stage only appends each point's bytes to its files (in writes of a few dozen rows: 32 KiB, or
+///   what has gathered when a row arrives 200 ms or more after the last write; a point's field
+///   and curve rows before its row of points.csv) and its cells to
 ///   the tables, in point order.
 /// - A file appears under its final name only when whole (see partial_file.hpp); manifest.json
 ///   is written after the points' files and marks the directory as finished.
@@ -75,7 +76,7 @@ struct RunSummary {
 
 /// Runs the sweep. `config` must be checked (load_config); nothing is created before the output
 /// directory has been found free (or resumable). A finished run found by --resume is left as it
-/// is (already_complete; its tables are not rewritten).
+/// is (already_complete; run_sweep does not write its tables: the caller may, from points.csv).
 /// Throws OutputExists when out_dir holds a finished or partial run and resume is false (or when
 /// resuming a finished run of another config), OutputBusy when another process is writing there,
 /// IoError when a file cannot be created or written (the partial files then keep the rows so far).

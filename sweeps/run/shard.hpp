@@ -18,7 +18,7 @@ struct Shard {
     /// How many of `points` points this shard runs.
     [[nodiscard]] std::size_t size(std::size_t points) const
     {
-        return points > index ? (points - index + count - 1) / count : 0;
+        return points > index ? (points - index - 1) / count + 1 : 0;  // no overflow near SIZE_MAX
     }
     /// The point of the shard's j-th row.
     [[nodiscard]] std::size_t point(std::size_t j) const { return index + j * count; }

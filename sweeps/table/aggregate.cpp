@@ -1,5 +1,6 @@
 #include "aggregate.hpp"
 
+#include "../config/dotted_path.hpp"
 #include "../run/partial_file.hpp"
 #include "../run/row.hpp"
 #include "csv.hpp"
@@ -19,24 +20,6 @@ namespace stringbed::sweeps {
 namespace {
 
 constexpr std::size_t npos = static_cast<std::size_t>(-1);
-
-std::size_t edit_distance(std::string_view a, std::string_view b)
-{
-    std::vector<std::size_t> previous(b.size() + 1);
-    std::vector<std::size_t> current(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) {
-        previous[j] = j;
-    }
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        current[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t substitution = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-            current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitution});
-        }
-        std::swap(previous, current);
-    }
-    return previous[b.size()];
-}
 
 /// The header of points.csv, with the column of each name.
 struct Header {
@@ -60,14 +43,7 @@ struct Header {
         }
         std::string message = "table \"" + table.name + "\": " + std::string(key) + " \"" + name +
                               "\" is not a column of " + file;
-        if (!names.empty()) {
-            const auto nearest = std::min_element(
-                names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
-                    return edit_distance(a, name) < edit_distance(b, name);
-                });
-            message += " (nearest: \"" + *nearest + "\")";
-        }
-        throw std::runtime_error(message);
+        throw std::runtime_error(message + suggestion(name, names));
     }
 };
 

@@ -16,6 +16,7 @@ inline constexpr int exit_ok = 0;
 inline constexpr int exit_points_failed = 1;
 inline constexpr int exit_usage = 2;
 inline constexpr int exit_io = 3;
+inline constexpr int exit_internal = 4;  ///< an error the tool has no diagnosis for (a defect)
 inline constexpr int exit_interrupted = 130;
 
 /// What every command that reads a config takes.
@@ -24,6 +25,7 @@ struct ConfigArgs {
     std::vector<std::string> sets;
     std::size_t max_points = 1000000;
     bool allow_large = false;
+    unsigned threads = 0;  ///< threads loading may use to check the points (0: the CPUs the process may use)
 };
 
 struct RunArgs {

@@ -24,8 +24,9 @@ int converge_command(const ConvergeArgs& args) {
     const std::filesystem::path out =
         args.out_dir.empty() ? std::filesystem::path("results/runs") / (config->name + "-converge") : args.out_dir;
     sweeps::ConvergeStudy study;
+    const sweeps::ConvergeOptions options;
     try {
-        study = sweeps::run_converge(scene, sweeps::ConvergeOptions{});
+        study = sweeps::run_converge(scene, options);
     } catch (const std::exception& error) {
         report_error(error.what());
         return exit_points_failed;
@@ -36,7 +37,7 @@ int converge_command(const ConvergeArgs& args) {
         report_error(error.what());
         return exit_io;
     }
-    std::printf("reference (adaptive, tolerance 1e-11): stiffness %.12g N/mm, %d slipped\n",
+    std::printf("reference (adaptive, tolerance %g): stiffness %.12g N/mm, %d slipped\n", options.reference_tolerance,
                 study.reference_stiffness_N_per_mm, study.reference_slipped);
     std::printf("%-9s %-8s %-18s %8s %11s %11s %8s %10s %10s\n", "method", "setting", "status", "slipped", "error",
                 "estimate", "factor.", "wall_ms", "cpu_ms");

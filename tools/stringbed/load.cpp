@@ -68,6 +68,7 @@ std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args)
     options.sets = args.sets;
     options.max_points = args.max_points;
     options.allow_large = args.allow_large;
+    options.threads = args.threads;
     try {
         return sweeps::load_config(text, source, options);
     } catch (const sweeps::ConfigError& error) {

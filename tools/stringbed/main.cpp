@@ -17,6 +17,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -139,21 +140,31 @@ int main(int argc, char** argv)
         return exit_usage;
     }
 
-    if (run_cmd->parsed()) {
-        run.command_line.assign(argv, argv + argc);
-        return run_command(run);
+    // Each command reports what it can diagnose itself; anything else is a defect of the tool,
+    // reported in one line too rather than by std::terminate.
+    try {
+        // Checking a config's points takes no more threads than the command was given.
+        run.config.threads = run.jobs;
+        plan.config.threads = plan.jobs;
+        if (run_cmd->parsed()) {
+            run.command_line.assign(argv, argv + argc);
+            return run_command(run);
+        }
+        if (merge_cmd->parsed()) {
+            return merge_command(merge_dir);
+        }
+        if (plan_cmd->parsed()) {
+            return plan_command(plan);
+        }
+        if (bed_cmd->parsed()) {
+            return bed_command(bed);
+        }
+        if (converge_cmd->parsed()) {
+            return converge_command(converge);
+        }
+        return compare_command(compare);
+    } catch (const std::exception& error) {
+        report_error(std::string("internal error: ") + error.what() + " (please report it with the config)");
+        return exit_internal;
     }
-    if (merge_cmd->parsed()) {
-        return merge_command(merge_dir);
-    }
-    if (plan_cmd->parsed()) {
-        return plan_command(plan);
-    }
-    if (bed_cmd->parsed()) {
-        return bed_command(bed);
-    }
-    if (converge_cmd->parsed()) {
-        return converge_command(converge);
-    }
-    return compare_command(compare);
 }

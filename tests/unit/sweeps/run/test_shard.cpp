@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cstdlib>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -26,6 +27,16 @@ TEST_CASE("shards cover every point exactly once")
             }
         }
     }
+}
+
+TEST_CASE("a shard's size does not overflow for counts near the largest size_t")
+{
+    constexpr std::size_t most = std::numeric_limits<std::size_t>::max();
+    CHECK(Shard{0, most}.size(5) == 1);
+    CHECK(Shard{4, most}.size(5) == 1);
+    CHECK(Shard{5, most}.size(5) == 0);
+    CHECK(Shard{0, most - 1}.size(most) == 2);  // points 0 and most - 1
+    CHECK(Shard{1, 2}.size(most) == most / 2);  // the odd points below most
 }
 
 TEST_CASE("--shard K/N parses and rejects")

@@ -176,11 +176,11 @@ TEST_CASE("write_tables: errors name the table, the key and the nearest column")
         {table("by_tension", "stiffness_N_per_m", "scene.mains.tension_N", "", "mean")}, points, out);
     CHECK_MESSAGE(message.find("table \"by_tension\"") != std::string::npos, message);
     CHECK_MESSAGE(message.find("value \"stiffness_N_per_m\"") != std::string::npos, message);
-    CHECK_MESSAGE(message.find("nearest: \"stiffness_N_per_mm\"") != std::string::npos, message);
+    CHECK_MESSAGE(message.find("; did you mean \"stiffness_N_per_mm\"?") != std::string::npos, message);
 
     message = error_of({table("t", "slipped", "scene.mains.tension", "", "mean")}, points, out);
     CHECK_MESSAGE(message.find("rows \"scene.mains.tension\"") != std::string::npos, message);
-    CHECK_MESSAGE(message.find("nearest: \"scene.mains.tension_N\"") != std::string::npos, message);
+    CHECK_MESSAGE(message.find("; did you mean \"scene.mains.tension_N\"?") != std::string::npos, message);
 
     message = error_of({table("t", "slipped", "point", "scene.bed.crosses", "mean")}, points, out);
     CHECK_MESSAGE(message.find("columns \"scene.bed.crosses\"") != std::string::npos, message);
@@ -256,8 +256,8 @@ TEST_CASE("check_tables: the same checks against a header, before any point has 
         FAIL("expected an exception");
     } catch (const std::runtime_error& error) {
         CHECK(std::string(error.what()) ==
-              "table \"t\": rows \"scene.friction.m\" is not a column of points.csv "
-              "(nearest: \"scene.friction.mu\")");
+              "table \"t\": rows \"scene.friction.m\" is not a column of points.csv; "
+              "did you mean \"scene.friction.mu\"?");
     }
     CHECK_THROWS_AS(check_tables({table("summary", "slipped", "point", "", "max")}, header),
                     std::runtime_error);

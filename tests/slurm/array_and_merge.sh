@@ -328,7 +328,29 @@ cmp -s "$out/points.csv" "$work/first-points.csv" \
     || fail "submitting the finished sweep again changed points.csv (its shards should have been kept)"
 log "the same submission again keeps the finished shards and merges the same bytes"
 
-# ---- 3. a failing task keeps the merge from running ---------------------------------------------
+# ---- 3. failed points are rows: every task finishes, the merge writes them and exits 1 -----------
+# At 80 degrees without friction point 2 (shard 0 of 2) slides beyond a segment: collapsed_segment.
+cat >"$work/some-fail.json" <<'JSON'
+{ "name": "some-fail",
+  "scene": { "bed": { "shape": "rectangle", "mains": 8, "crosses": 8, "main_spacing_mm": 12.0, "cross_spacing_mm": 12.0 },
+             "load": { "force_N": 100.0, "angle_deg": 20.0, "at": { "main": 4, "cross": 4 } },
+             "solver": { "method": "paper", "increments": 40 } },
+  "sweep": { "grid": [ { "path": "scene.load.angle_deg", "values": [20.0, 80.0] },
+                       { "path": "scene.friction.mu", "values": [0.0, 0.2] } ] } }
+JSON
+partly=$work/jobs/partly
+submit_sweep "$work/some-fail.json" "$partly" 2
+wait_for 90 "array job $array_job and merge job $merge_job (failed points) to finish" jobs_final "$array_job" "$merge_job"
+expect_states "$array_job" COMPLETED 0:0 2
+expect_states "$merge_job" FAILED 1:0 1
+rows=$(data_rows "$partly/points.csv")
+[ "$rows" = 4 ] || fail "the merge of a sweep with a failed point wrote [$rows] rows to $partly/points.csv, expected 4"
+failed=$(grep -c ',collapsed_segment,' "$partly/points.csv" || true)
+[ "$failed" = 1 ] || fail "merged points.csv holds $failed collapsed_segment rows, expected 1"
+[ -f "$partly/manifest.json" ] || fail "the merge of a sweep with a failed point wrote no manifest.json"
+log "a sweep with a failed point: every task completes, the merge writes all 4 rows and exits 1"
+
+# ---- 4. a failing task keeps the merge from running ---------------------------------------------
 printf '{ "name": "broken",\n  "scene": {\n' >"$work/broken.json"  # a syntax error: exit code 2
 bad=$work/jobs/broken
 submit_sweep "$work/broken.json" "$bad" 2

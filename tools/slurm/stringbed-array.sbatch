@@ -9,9 +9,11 @@
 # Threads: the task's CPUs (SLURM_CPUS_PER_TASK, else SLURM_CPUS_ON_NODE).
 # It runs with --resume: a task that is requeued, or submitted again after a time limit, continues
 # its shard where it stopped; a shard already finished with the same config is kept as it is.
-# The exit code is stringbed's (1: some points failed, 2: bad config or usage, 3: I/O error,
-# 130: stopped by a signal, e.g. at the time limit), so a merge chained with
-# --dependency=afterok runs only when every task succeeded.
+# The exit code is stringbed's (2: bad config or usage, 3: I/O error, 130: stopped by a signal,
+# e.g. at the time limit), so a merge chained with --dependency=afterok runs only when every task
+# finished its shard; but a shard that is complete with some points failed (stringbed's 1: those
+# points are rows with their status, as in a single run) is a finished task, exit 0, so that the
+# merge still writes the table, and exits 1 itself.
 #SBATCH --job-name=stringbed
 #SBATCH --nodes=1
 #SBATCH --ntasks=1
@@ -34,4 +36,10 @@ if [[ $cpus =~ ^[1-9][0-9]*$ ]]; then
 fi
 echo "stringbed-array: task ${SLURM_ARRAY_TASK_ID} of ${SLURM_ARRAY_TASK_COUNT}" \
      "(array job ${SLURM_ARRAY_JOB_ID:-?}) on $(hostname -s): ${command[*]}" >&2
-exec "${command[@]}"
+code=0
+"${command[@]}" || code=$?
+if [ "$code" -eq 1 ]; then
+    echo "stringbed-array: task ${SLURM_ARRAY_TASK_ID}: shard complete; some points failed (rows with their status)" >&2
+    exit 0
+fi
+exit "$code"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Merges the shards of a sweep run as a job array into OUTDIR/points.csv and its tables
-# (`stringbed merge`). It checks that every shard and every point is there and succeeded.
+# (`stringbed merge`). It checks that every shard and every point is there; failed points are rows, and make it exit 1.
 #
 #   sbatch --dependency=afterok:ARRAY_JOB_ID tools/slurm/stringbed-merge.sbatch OUTDIR
 #

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Submits a sweep to Slurm as a job array of TASKS shards plus a merge job that runs once every
-# shard has succeeded (--dependency=afterok). See docs/slurm.md.
+# shard is finished (--dependency=afterok; a shard with failed points is finished). See docs/slurm.md.
 #
 #   tools/slurm/submit.sh CONFIG OUTDIR [TASKS] [-- SBATCH_OPTION...]
 #

@@ -6,7 +6,5 @@ target_link_libraries(stringbed_sweeps
   PRIVATE stringbed_warnings TBB::tbb Threads::Threads)
 target_compile_definitions(stringbed_sweeps PUBLIC JSON_DIAGNOSTICS=1)
 foreach(part config expand run table converge)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()

@@ -67,9 +67,9 @@ bool LoadPath::factorize_in_plane(const InPlaneState& state, bool x, Result& res
         m_assembler.assemble_x(state, m_kxy, slipped);
     else
         m_assembler.assemble_y(state, m_kxy, slipped);
-    m_have_in_plane = m_lu.factorize(m_kxy);
+    const bool factorized = m_lu.factorize(m_kxy);
     ++result.factorizations;
-    if (m_have_in_plane) {
+    if (factorized) {
         note_condition(in_plane_condition(result), result);
         return true;
     }

@@ -95,7 +95,7 @@ private:
     SparseMatrix &m_kz, &m_kxy, &m_kz_rate;  ///< the workspace's matrices
     OrderedLdlt& m_cholesky;
     MMatrixLu& m_lu;
-    bool m_have_z = false, m_have_in_plane = false;
+    bool m_have_z = false;
     double m_z_condition = std::numeric_limits<double>::quiet_NaN();  ///< kept by keep_z_condition
 };
 

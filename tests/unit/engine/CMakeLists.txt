@@ -8,6 +8,4 @@ stringbed_add_tests(engine_unit_tests
   solver/test_factorizations.cpp
   solver/test_in_plane_equilibrium.cpp)
 target_link_libraries(engine_unit_tests PRIVATE stringbed_engine)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/geometry/CMakeLists.txt)
-  add_subdirectory(geometry)
-endif()
+add_subdirectory(geometry)

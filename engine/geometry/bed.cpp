@@ -24,17 +24,18 @@ int Topology::node(Crossing c) const {
     return node_of[static_cast<size_t>((c.main - 1) * crosses + (c.cross - 1))];
 }
 
-namespace {
-bool inside(double value, const StringLine& line) {
-    return value > line.begin_mm && value < line.end_mm;
+bool strings_cross(const StringLine& main, const StringLine& cross) {
+    const auto inside = [](double value, const StringLine& line) {
+        return value > line.begin_mm && value < line.end_mm;
+    };
+    return inside(cross.position_mm, main) && inside(main.position_mm, cross);
 }
-}  // namespace
 
 int crossing_count(const BedGeometry& bed) {
     int count = 0;
     for (const StringLine& main : bed.mains)
         for (const StringLine& cross : bed.crosses)
-            count += inside(cross.position_mm, main) && inside(main.position_mm, cross) ? 1 : 0;
+            count += strings_cross(main, cross) ? 1 : 0;
     return count;
 }
 
@@ -47,7 +48,7 @@ Topology build_topology(const BedGeometry& bed) {
         for (int c = 0; c < t.crosses; ++c) {
             const StringLine& main = bed.mains[static_cast<size_t>(m)];
             const StringLine& cross = bed.crosses[static_cast<size_t>(c)];
-            if (!inside(cross.position_mm, main) || !inside(main.position_mm, cross)) continue;
+            if (!strings_cross(main, cross)) continue;
             t.node_of[static_cast<size_t>(m * t.crosses + c)] = t.node_count();
             t.nodes.push_back({m + 1, c + 1});
             t.node_x_mm.push_back(main.position_mm);

@@ -70,7 +70,11 @@ struct Topology {
     std::vector<int> main_below, main_above, cross_left, cross_right;
 };
 
-/// Builds the topology. A main and a cross cross when each lies strictly inside the other's span.
+/// Whether a main and a cross cross inside the frame: each lies strictly inside the other's
+/// span. The one test every part of the code uses (symmetric in its arguments).
+[[nodiscard]] bool strings_cross(const StringLine& main, const StringLine& cross);
+
+/// Builds the topology. A main and a cross cross when strings_cross says so.
 Topology build_topology(const BedGeometry& bed);
 
 /// build_topology(bed).node_count(), by the same test, without building (or allocating) anything.

@@ -61,10 +61,6 @@ std::string check_offsets(const std::vector<double>& offsets, const char* family
     return {};
 }
 
-bool strictly_inside(double value, const StringLine& line) {
-    return value > line.begin_mm && value < line.end_mm;
-}
-
 /// The strings as placed, without any checks.
 BedGeometry place_strings(const HeadOutline& outline, const std::vector<double>& main_offsets_mm,
                           const std::vector<double>& cross_offsets_mm) {
@@ -133,9 +129,7 @@ std::string check_head_bed(const HeadOutline& outline, const std::vector<double>
     const BedGeometry bed = place_strings(outline, main_offsets_mm, cross_offsets_mm);
     auto crosses_any = [](const StringLine& line, const std::vector<StringLine>& others) {
         for (const StringLine& other : others)
-            if (strictly_inside(other.position_mm, line) &&
-                strictly_inside(line.position_mm, other))
-                return true;
+            if (strings_cross(line, other)) return true;
         return false;
     };
     auto lonely = [&crosses_any](const std::vector<StringLine>& lines,

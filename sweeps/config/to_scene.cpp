@@ -3,6 +3,7 @@
 #include "dotted_path.hpp"
 #include "schema.hpp"
 
+#include "engine/geometry/bed.hpp"
 #include "engine/geometry/locate.hpp"
 
 #include <optional>
@@ -14,13 +15,6 @@ namespace stringbed::sweeps {
 namespace {
 
 using nlohmann::json;
-
-/// Whether a main and a cross cross inside the frame: each lies strictly inside the other's span,
-/// the test build_topology makes, without building the topology.
-bool cross_inside(const StringLine& main, const StringLine& cross) {
-    return cross.position_mm > main.begin_mm && cross.position_mm < main.end_mm &&
-           main.position_mm > cross.begin_mm && main.position_mm < cross.end_mm;
-}
 
 /// {"main": M, "cross": C}, checked against the bed it lies on.
 Crossing named_by_strings(const json& at, const BedGeometry& bed, std::vector<Diagnostic>& out) {
@@ -39,7 +33,7 @@ Crossing named_by_strings(const json& at, const BedGeometry& bed, std::vector<Di
                            " crosses"});
         exists = false;
     }
-    if (exists && !cross_inside(bed.mains[static_cast<size_t>(c.main - 1)], bed.crosses[static_cast<size_t>(c.cross - 1)])) {
+    if (exists && !strings_cross(bed.mains[static_cast<size_t>(c.main - 1)], bed.crosses[static_cast<size_t>(c.cross - 1)])) {
         Diagnostic d{"/scene/load/at", 0, 0,
                      "main " + std::to_string(c.main) + " and cross " + std::to_string(c.cross) +
                          " do not cross inside the frame"};

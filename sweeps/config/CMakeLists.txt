@@ -19,9 +19,9 @@ target_sources(stringbed_sweeps PRIVATE ${config_sources})
 
 # GCC 12 at -O2/-O3 reports -Warray-bounds, -Wrestrict and -Wnull-dereference from inside
 # libstdc++ and nlohmann_json inlined into these files (GCC PR 105329, 106199); they are false
-# positives that -Werror would turn into a broken build. A unity build (the sanitizer trees,
-# without -Werror) leaves them out: a file with options of its own is not batched.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13 AND NOT CMAKE_UNITY_BUILD)
+# positives that -Werror would turn into a broken build. A unity build without -Werror (the
+# sanitizer trees) leaves them out: a file with options of its own is not batched.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13 AND NOT (CMAKE_UNITY_BUILD AND NOT STRINGBED_WERROR))
   set_source_files_properties(${config_sources} DIRECTORY ${PROJECT_SOURCE_DIR}/sweeps
     PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds;-Wno-restrict;-Wno-null-dereference")
 endif()

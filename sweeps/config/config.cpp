@@ -113,13 +113,6 @@ std::string sweep_source(const Config& config, std::size_t points, std::size_t i
     return {};
 }
 
-/// Builds the scenes of the first points, and checks one point of each kind the sweep makes
-/// (Expansion::representatives) against the whole schema: a swept key that the point's bed shape
-/// or load position does not take (scene.bed.mains on a preset) is refused there, as it is in
-/// the base. Reports each distinct problem once, with the first point that shows it. The scenes
-/// are built on all cores (a sweep's loading is otherwise work for one thread while the others
-/// wait) and their problems gathered in point order, so the report does not depend on how the
-/// points were shared.
 /// The CPUs this process may run on (its affinity mask: a Slurm task's, a taskset's).
 std::size_t usable_cpus() {
     cpu_set_t set;
@@ -128,6 +121,13 @@ std::size_t usable_cpus() {
     return std::max(1U, std::thread::hardware_concurrency());
 }
 
+/// Builds the scenes of the first points, and checks one point of each kind the sweep makes
+/// (Expansion::representatives) against the whole schema: a swept key that the point's bed shape
+/// or load position does not take (scene.bed.mains on a preset) is refused there, as it is in
+/// the base. Reports each distinct problem once, with the first point that shows it. The scenes
+/// are built on up to `max_threads` threads (a sweep's loading is otherwise work for one thread
+/// while the others wait) and their problems gathered in point order, so the report does not depend on how the
+/// points were shared.
 void check_points(const Config& config, std::size_t max_threads, std::vector<Diagnostic>& out) {
     const Expansion expansion(config);
     struct Seen {

@@ -149,7 +149,9 @@ void sync_directory(const std::filesystem::path& dir)
 {
     const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0) {
-        fail(dir, "open", errno);
+        // A directory this process may write but not read (mode 0300) cannot be opened to sync:
+        // the renames in it stand, as a file system that cannot sync a directory keeps them.
+        return;
     }
     // A file system that cannot sync a directory (EINVAL) keeps its entries as it keeps them.
     const int synced = ::fsync(fd);

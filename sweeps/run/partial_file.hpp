@@ -27,8 +27,9 @@ public:
 /// Throws IoError naming `path` on failure (a full disk: "No space left on device").
 void write_all(int fd, std::string_view data, const std::filesystem::path& path);
 
-/// fsync of a directory, which makes the renames and creations in it durable. Throws IoError; a
-/// file system that cannot sync a directory (EINVAL) is left as it is.
+/// fsync of a directory, which makes the renames and creations in it durable. Throws IoError when
+/// the sync fails; a directory that cannot be opened for reading, or a file system that cannot
+/// sync one (EINVAL), is left as it is.
 void sync_directory(const std::filesystem::path& dir);
 
 /// Another process holds the partial file open for writing (a second run into the same directory).

@@ -152,6 +152,11 @@ assert rows[0]["status"] == "ok" and rows[0]["stiffness_N_per_mm"] != ""
 assert rows[1]["status"] == "collapsed_segment", rows[1]
 assert rows[1]["message"] != "" and rows[1]["stiffness_N_per_mm"] == "" and rows[1]["deflection_mm"] == ""
 PY
+    # --failed-points-ok: the same rows, exit 0 (what a Slurm task runs with).
+    expect_exit 0 "$stringbed" run fail.json --out out-ok --failed-points-ok
+    expect_in stdout "2 points, 1 failed"
+    cmp -s <(without_timings out/points.csv) <(without_timings out-ok/points.csv) ||
+        fail "--failed-points-ok changed the rows"
     ;;
 
 set_overrides)

@@ -43,9 +43,10 @@ done
 /usr/bin/python3 "$here/make_dict.py" "$src/configs/schema/stringbed.schema.json" "$build/config.dict"
 
 code=0
-# Two fuzzing processes (libFuzzer's fork mode), one per core, sharing the corpus.
+# Two fuzzing processes (libFuzzer's fork mode), one per core, sharing the corpus; a timeout or
+# an out-of-memory input stops the run as a crash does (fork mode ignores them by default).
 "$build/tests/fuzz/config_fuzz" "$corpus" \
-    -fork=2 -dict="$build/config.dict" \
+    -fork=2 -ignore_timeouts=0 -ignore_ooms=0 -dict="$build/config.dict" \
     -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 \
     -artifact_prefix="$artifacts/" -print_final_stats=1 >"$build/fuzz.log" 2>&1 || code=$?
 t2=$(date +%s)

@@ -9,11 +9,12 @@
 # Threads: the task's CPUs (SLURM_CPUS_PER_TASK, else SLURM_CPUS_ON_NODE).
 # It runs with --resume: a task that is requeued, or submitted again after a time limit, continues
 # its shard where it stopped; a shard already finished with the same config is kept as it is.
-# The exit code is stringbed's (2: bad config or usage, 3: I/O error, 130: stopped by a signal,
-# e.g. at the time limit), so a merge chained with --dependency=afterok runs only when every task
-# finished its shard; but a shard that is complete with some points failed (stringbed's 1: those
-# points are rows with their status, as in a single run) is a finished task, exit 0, so that the
-# merge still writes the table, and exits 1 itself.
+# The exit code is stringbed's (2: bad config or usage, 3: I/O error, 4: internal error,
+# 130: stopped by a signal, e.g. at the time limit), so a merge chained with --dependency=afterok
+# runs only when every task finished its shard. A shard that is complete with some points failed
+# (those points are rows with their status, as in a single run) is a finished task: the run gets
+# --failed-points-ok and exits 0, and the merge writes the table with those rows and exits 1.
+# stringbed replaces the shell (exec), so Slurm's signals reach it directly.
 #SBATCH --job-name=stringbed
 #SBATCH --nodes=1
 #SBATCH --ntasks=1
@@ -29,17 +30,11 @@ if [ -z "${SLURM_ARRAY_TASK_ID:-}" ] || [ -z "${SLURM_ARRAY_TASK_COUNT:-}" ]; th
 fi
 
 stringbed=${STRINGBED:-stringbed}
-command=("$stringbed" run "$1" --out "$2" --shard slurm --resume)
+command=("$stringbed" run "$1" --out "$2" --shard slurm --resume --failed-points-ok)
 cpus=${SLURM_CPUS_PER_TASK:-${SLURM_CPUS_ON_NODE:-}}
 if [[ $cpus =~ ^[1-9][0-9]*$ ]]; then
     command+=(--jobs "$cpus")
 fi
 echo "stringbed-array: task ${SLURM_ARRAY_TASK_ID} of ${SLURM_ARRAY_TASK_COUNT}" \
      "(array job ${SLURM_ARRAY_JOB_ID:-?}) on $(hostname -s): ${command[*]}" >&2
-code=0
-"${command[@]}" || code=$?
-if [ "$code" -eq 1 ]; then
-    echo "stringbed-array: task ${SLURM_ARRAY_TASK_ID}: shard complete; some points failed (rows with their status)" >&2
-    exit 0
-fi
-exit "$code"
+exec "${command[@]}"

@@ -75,9 +75,11 @@ int main(int argc, char** argv)
     add_config_options(*run_cmd, run.config, true);
     run_cmd->add_option("--out", run.out_dir, "Output directory (default: results/runs/<config name>)")
         ->check(non_empty_check());
-    run_cmd->add_option("--jobs", run.jobs, "Worker threads (default: all cores)")
+    run_cmd->add_option("--jobs", run.jobs, "Worker threads (default: the CPUs the process may use)")
         ->check(count_check(true))->check(CLI::Range(1u, 4096u));
     run_cmd->add_flag("--resume", run.resume, "Continue an interrupted run in --out");
+    run_cmd->add_flag("--failed-points-ok", run.failed_points_ok,
+                      "Exit 0, not 1, when the sweep is complete but some points failed (their rows hold the status)");
     run_cmd->add_option("--shard", run.shard, "Run shard K of N (K/N, 0 <= K < N) or the Slurm array task (slurm)");
 
     std::string merge_dir;
@@ -143,9 +145,9 @@ int main(int argc, char** argv)
     // Each command reports what it can diagnose itself; anything else is a defect of the tool,
     // reported in one line too rather than by std::terminate.
     try {
-        // Checking a config's points takes no more threads than the command was given.
+        // Checking a config's points takes no more threads than the run was given (plan's --jobs
+        // is the count its estimate assumes, perhaps another machine's: it checks on this one's).
         run.config.threads = run.jobs;
-        plan.config.threads = plan.jobs;
         if (run_cmd->parsed()) {
             run.command_line.assign(argv, argv + argc);
             return run_command(run);

@@ -161,6 +161,8 @@ int run_command(const RunArgs& args)
     try {
         const StopSignals signals;
         summary = sweeps::run_sweep(*config, options);
+    } catch (const std::logic_error&) {
+        throw;  // a broken assumption of the code, not of the output: main reports it (exit 4)
     } catch (const sweeps::OutputExists& error) {
         report_error(error.what());
         return exit_usage;
@@ -203,7 +205,7 @@ int run_command(const RunArgs& args)
         std::cout << ", " << count(static_cast<std::size_t>(summary.threads), "thread") << ", " << elapsed;
     }
     std::cout << '\n';
-    return summary.failures > 0 ? exit_points_failed : exit_ok;
+    return summary.failures > 0 && !args.failed_points_ok ? exit_points_failed : exit_ok;
 }
 
 int merge_command(const std::string& dir)
@@ -211,6 +213,8 @@ int merge_command(const std::string& dir)
     sweeps::MergeSummary summary;
     try {
         summary = sweeps::merge_shards(dir);
+    } catch (const std::logic_error&) {
+        throw;  // a broken assumption of the code: main reports it (exit 4)
     } catch (const sweeps::MergeError& error) {
         report_error(std::string("merge: ") + error.what());
         return exit_usage;

@@ -89,7 +89,7 @@ int main(int argc, char** argv)
     PlanArgs plan;
     CLI::App* plan_cmd = app.add_subcommand("plan", "Show the axes, the points and an estimated run time");
     add_config_options(*plan_cmd, plan.config, true);
-    plan_cmd->add_option("--jobs", plan.jobs, "Threads the estimate assumes (default: all cores)")
+    plan_cmd->add_option("--jobs", plan.jobs, "Threads the estimate assumes (default: the CPUs this process may use)")
         ->check(count_check(true))->check(CLI::Range(1u, 4096u));
 
     CompareArgs compare;

@@ -14,7 +14,7 @@
 #include <set>
 #include <thread>
 
-#include <sched.h>
+#include <tbb/info.h>
 
 namespace stringbed::sweeps {
 
@@ -113,21 +113,13 @@ std::string sweep_source(const Config& config, std::size_t points, std::size_t i
     return {};
 }
 
-/// The CPUs this process may run on (its affinity mask: a Slurm task's, a taskset's).
-std::size_t usable_cpus() {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    if (sched_getaffinity(0, sizeof set, &set) == 0) return static_cast<std::size_t>(std::max(1, CPU_COUNT(&set)));
-    return std::max(1U, std::thread::hardware_concurrency());
-}
-
 /// Builds the scenes of the first points, and checks one point of each kind the sweep makes
 /// (Expansion::representatives) against the whole schema: a swept key that the point's bed shape
 /// or load position does not take (scene.bed.mains on a preset) is refused there, as it is in
 /// the base. Reports each distinct problem once, with the first point that shows it. The scenes
 /// are built on up to `max_threads` threads (a sweep's loading is otherwise work for one thread
-/// while the others wait) and their problems gathered in point order, so the report does not depend on how the
-/// points were shared.
+/// while the others wait) and their problems gathered in point order, so the report does not
+/// depend on how the points were shared.
 void check_points(const Config& config, std::size_t max_threads, std::vector<Diagnostic>& out) {
     const Expansion expansion(config);
     struct Seen {
@@ -328,7 +320,11 @@ Config load_config(std::string_view text, std::string_view source, const LoadOpt
         document.erase("description");
         config.name = document.at("name").get<std::string>();
         config.document = document;
-        check_points(config, options.threads > 0 ? options.threads : usable_cpus(), problems);
+        // By default the threads the runner takes: the CPUs the process may use (its affinity mask).
+        check_points(config,
+                     options.threads > 0 ? options.threads
+                                         : static_cast<std::size_t>(tbb::info::default_concurrency()),
+                     problems);
     }
     if (!problems.empty()) {
         for (auto& d : problems) {

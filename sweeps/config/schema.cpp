@@ -349,22 +349,24 @@ void Schema::check_node(json& value, const json& node, const std::string& pointe
     }
     if (auto all = node.find("allOf"); all != node.end())
         for (const auto& branch : *all) check(value, branch, pointer, out);
-    if (auto excluded = node.find("not"); excluded != node.end()) {
-        json probe = value;  // like a condition: it neither reports nor fills in
+    // Whether `value` passes `sub`, checked on a copy: a "not" or an "if" neither reports nor
+    // fills in.
+    const auto matches = [&](const json& sub) {
+        json probe = value;
         std::vector<Diagnostic> ignored;
-        check(probe, *excluded, pointer, ignored);
-        if (ignored.empty()) fail("matches a form it must not (" + excluded->dump() + ")", pointer);
-    }
+        check(probe, sub, pointer, ignored);
+        return ignored.empty();
+    };
+    if (auto excluded = node.find("not"); excluded != node.end() && matches(*excluded))
+        fail("matches a form it must not (" + excluded->dump() + ")", pointer);
     if (auto condition = node.find("if"); condition != node.end()) {
-        json probe = value;  // the condition decides; it neither reports nor fills in
-        std::vector<Diagnostic> ignored;
-        check(probe, *condition, pointer, ignored);
-        const auto branch = node.find(ignored.empty() ? "then" : "else");
+        const bool holds = matches(*condition);
+        const auto branch = node.find(holds ? "then" : "else");
         if (branch != node.end()) {
             // A value of the condition's kind that is not one of the values it lists: the list
             // alone would hide that a value of the other kind (an object) is accepted too.
             const auto other = node.find("else");
-            const std::string shapes = ignored.empty() && other != node.end() ? object_shapes(*other) : std::string();
+            const std::string shapes = holds && other != node.end() ? object_shapes(*other) : std::string();
             check_node(value, *branch, pointer, out, shapes);
         }
     }

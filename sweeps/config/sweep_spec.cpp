@@ -348,14 +348,15 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
         spec.columns = t.at("columns").get<std::string>();
         spec.reduce = t.at("reduce").get<std::string>();
         // Names are compared as a file system that ignores case would: "Points" is points.csv there.
-        if (const auto [first, inserted] = names.try_emplace(folded_stem(spec.name), where, spec.name); !inserted) {
+        const std::string folded = folded_stem(spec.name);
+        if (const auto [first, inserted] = names.try_emplace(folded, where, spec.name); !inserted) {
             const auto& [at, name] = first->second;
             out.push_back({where + "/name", 0, 0,
                            "table \"" + spec.name + "\" is also declared at " + at +
                                (name == spec.name ? "" : " as \"" + name + "\" (one file where case is ignored)")});
         }
         for (const std::string_view own : run_file_stems)
-            if (folded_stem(spec.name) == own)
+            if (folded == own)
                 out.push_back({where + "/name", 0, 0, "\"" + spec.name + "\" is taken by the file " + std::string(own) +
                                                           ".csv that a run writes itself"});
         if (std::find(columns.begin(), columns.end(), spec.value) == columns.end()) {

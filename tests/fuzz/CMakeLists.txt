@@ -15,7 +15,7 @@ if(STRINGBED_FUZZ)
   list(FILTER sweeps_sources INCLUDE REGEX "/sweeps/(config|expand)/[^/]+\\.cpp$")
   add_library(stringbed_fuzz_config STATIC ${sweeps_sources})
   target_link_libraries(stringbed_fuzz_config
-    PUBLIC stringbed_engine nlohmann_json::nlohmann_json PRIVATE stringbed_warnings)
+    PUBLIC stringbed_engine nlohmann_json::nlohmann_json PRIVATE stringbed_warnings TBB::tbb)
   target_compile_definitions(stringbed_fuzz_config PUBLIC JSON_DIAGNOSTICS=1)
   add_executable(config_fuzz config_fuzz.cpp)
   target_link_libraries(config_fuzz PRIVATE stringbed_fuzz_config stringbed_warnings)

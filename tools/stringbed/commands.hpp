@@ -25,13 +25,12 @@ struct ConfigArgs {
     std::vector<std::string> sets;
     std::size_t max_points = 1000000;
     bool allow_large = false;
-    unsigned threads = 0;  ///< threads loading may use to check the points (0: the CPUs the process may use)
 };
 
 struct RunArgs {
     ConfigArgs config;
     std::string out_dir;  ///< empty: results/runs/<config name>
-    unsigned jobs = 0;    ///< 0: all cores
+    unsigned jobs = 0;    ///< 0: the CPUs the process may use
     bool resume = false;
     bool failed_points_ok = false;  ///< exit 0, not 1, when the sweep is complete with failed points
     std::string shard;    ///< "", "K/N" or "slurm"

@@ -25,7 +25,7 @@ void report_scene_error(const sweeps::Config& config, std::optional<std::size_t>
     }
 }
 
-std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args)
+std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args, unsigned threads)
 {
     std::string text;
     std::string source;
@@ -68,7 +68,7 @@ std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args)
     options.sets = args.sets;
     options.max_points = args.max_points;
     options.allow_large = args.allow_large;
-    options.threads = args.threads;
+    options.threads = threads;
     try {
         return sweeps::load_config(text, source, options);
     } catch (const sweeps::ConfigError& error) {

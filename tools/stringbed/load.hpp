@@ -10,8 +10,9 @@
 namespace stringbed::cli {
 
 /// Loads and checks the config. On failure prints each problem on its own line to stderr (one
-/// diagnostic per line, located) and returns nullopt: the caller exits with exit_usage.
-std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args);
+/// diagnostic per line, located) and returns nullopt: the caller exits with exit_usage. The
+/// points' scenes are checked on `threads` threads (0: the CPUs the process may use).
+std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args, unsigned threads = 0);
 
 /// Prints "stringbed: MESSAGE" on stderr.
 void report_error(const std::string& message);

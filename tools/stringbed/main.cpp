@@ -145,9 +145,6 @@ int main(int argc, char** argv)
     // Each command reports what it can diagnose itself; anything else is a defect of the tool,
     // reported in one line too rather than by std::terminate.
     try {
-        // Checking a config's points takes no more threads than the run was given (plan's --jobs
-        // is the count its estimate assumes, perhaps another machine's: it checks on this one's).
-        run.config.threads = run.jobs;
         if (run_cmd->parsed()) {
             run.command_line.assign(argv, argv + argc);
             return run_command(run);

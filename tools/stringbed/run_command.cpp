@@ -133,7 +133,8 @@ int write_tables_or_report(const sweeps::Config& config, const std::filesystem::
 
 int run_command(const RunArgs& args)
 {
-    const std::optional<sweeps::Config> config = load_config_or_report(args.config);
+    // Checking the config's points takes no more threads than the run is given.
+    const std::optional<sweeps::Config> config = load_config_or_report(args.config, args.jobs);
     if (!config) {
         return exit_usage;
     }

@@ -32,6 +32,6 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(convergence)
-foreach(kind cli schema reference stability bad_inputs faults slurm plot fuzz sanitizers)
+foreach(kind layout cli schema reference stability bad_inputs faults slurm plot fuzz sanitizers)
   add_subdirectory(${kind})
 endforeach()

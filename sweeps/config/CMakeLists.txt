@@ -5,12 +5,15 @@ file(READ ${schema_file} STRINGBED_SCHEMA_TEXT)
 configure_file(schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp @ONLY)
 
 set(config_sources
+  axis_values.cpp
   bed_shapes.cpp
   config.cpp
   default_config.cpp
   dotted_path.cpp
+  expand.cpp
   hash.cpp
   json_text.cpp
+  range.cpp
   schema.cpp
   sweep_spec.cpp
   to_scene.cpp

@@ -1,6 +1,6 @@
 #include "config.hpp"
 
-#include "../expand/expand.hpp"
+#include "expand.hpp"
 #include "dotted_path.hpp"
 #include "hash.hpp"
 #include "json_text.hpp"

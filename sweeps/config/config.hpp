@@ -3,7 +3,7 @@
 /// A config file: parsed, checked against configs/schema/stringbed.schema.json, defaults filled
 /// in, --set overrides applied. Every problem is collected before anything runs.
 
-#include "../expand/axis_values.hpp"
+#include "axis_values.hpp"
 #include "engine/scene.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,7 +1,7 @@
 #include "sweep_spec.hpp"
 
-#include "../expand/range.hpp"
-#include "../run/row.hpp"
+#include "range.hpp"
+#include "../io/row.hpp"
 #include "dotted_path.hpp"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #include "converge.hpp"
 
-#include "../run/partial_file.hpp"
-#include "../table/csv.hpp"
+#include "../io/partial_file.hpp"
+#include "../io/csv.hpp"
 #include "engine/solver/simulate.hpp"
 
 #include <algorithm>

@@ -1,6 +1,4 @@
 target_sources(stringbed_sweeps PRIVATE
-  row.cpp
-  partial_file.cpp
   prefix_scan.cpp
   shard.cpp
   manifest.cpp

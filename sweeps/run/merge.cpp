@@ -1,12 +1,12 @@
 #include "merge.hpp"
 
 #include "../config/schema.hpp"
-#include "../expand/expand.hpp"
-#include "../table/csv.hpp"
+#include "../config/expand.hpp"
+#include "../io/csv.hpp"
 #include "manifest.hpp"
-#include "partial_file.hpp"
+#include "../io/partial_file.hpp"
 #include "prefix_scan.hpp"
-#include "row.hpp"
+#include "../io/row.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,6 +1,6 @@
 #include "prefix_scan.hpp"
 
-#include "../table/csv.hpp"
+#include "../io/csv.hpp"
 
 #include <charconv>
 #include <fstream>

@@ -1,10 +1,10 @@
 #include "runner.hpp"
 
 #include "engine/solver/simulate.hpp"
-#include "partial_file.hpp"
+#include "../io/partial_file.hpp"
 #include "prefix_scan.hpp"
 #include "../table/aggregate.hpp"
-#include "../table/csv.hpp"
+#include "../io/csv.hpp"
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>

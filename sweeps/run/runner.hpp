@@ -23,10 +23,10 @@
 ///   write_tables would make from the finished points.csv, without reading it back.
 
 #include "../config/config.hpp"
-#include "../expand/expand.hpp"
+#include "../config/expand.hpp"
 #include "engine/solver/result.hpp"
 #include "manifest.hpp"
-#include "row.hpp"
+#include "../io/row.hpp"
 #include "shard.hpp"
 
 #include <atomic>

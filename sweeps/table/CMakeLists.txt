@@ -1,1 +1,1 @@
-target_sources(stringbed_sweeps PRIVATE aggregate.cpp compare.cpp csv.cpp parse.cpp)
+target_sources(stringbed_sweeps PRIVATE aggregate.cpp compare.cpp)

@@ -1,10 +1,10 @@
 #include "aggregate.hpp"
 
 #include "../config/dotted_path.hpp"
-#include "../run/partial_file.hpp"
-#include "../run/row.hpp"
-#include "csv.hpp"
-#include "parse.hpp"
+#include "../io/partial_file.hpp"
+#include "../io/row.hpp"
+#include "../io/csv.hpp"
+#include "../io/parse.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
 #include "compare.hpp"
-#include "../run/row.hpp"
+#include "../io/row.hpp"
 
-#include "csv.hpp"
-#include "parse.hpp"
+#include "../io/csv.hpp"
+#include "../io/parse.hpp"
 
 #include <algorithm>
 #include <array>

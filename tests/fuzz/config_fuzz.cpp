@@ -6,7 +6,7 @@
 // 10,000, which load_config does not check, with a ConfigError).
 
 #include "sweeps/config/config.hpp"
-#include "sweeps/expand/expand.hpp"
+#include "sweeps/config/expand.hpp"
 
 #include <algorithm>
 #include <cstddef>

@@ -3,7 +3,7 @@
 // NaN or an infinity in a row marked ok, never a crash.
 #include "engine/solver/simulate.hpp"
 #include "sweeps/config/config.hpp"
-#include "sweeps/expand/expand.hpp"
+#include "sweeps/config/expand.hpp"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>

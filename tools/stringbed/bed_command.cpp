@@ -3,9 +3,9 @@
 #include "commands.hpp"
 #include "load.hpp"
 
-#include "sweeps/expand/expand.hpp"
-#include "sweeps/run/partial_file.hpp"
-#include "sweeps/table/csv.hpp"
+#include "sweeps/config/expand.hpp"
+#include "sweeps/io/partial_file.hpp"
+#include "sweeps/io/csv.hpp"
 
 #include <cerrno>
 #include <cstring>

@@ -1,8 +1,8 @@
 #include "commands.hpp"
 #include "load.hpp"
 
-#include "sweeps/expand/expand.hpp"
-#include "sweeps/run/row.hpp"
+#include "sweeps/config/expand.hpp"
+#include "sweeps/io/row.hpp"
 #include "sweeps/run/runner.hpp"
 
 #include <tbb/info.h>

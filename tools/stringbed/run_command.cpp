@@ -2,7 +2,7 @@
 #include "load.hpp"
 
 #include "sweeps/run/merge.hpp"
-#include "sweeps/run/partial_file.hpp"
+#include "sweeps/io/partial_file.hpp"
 #include "sweeps/run/runner.hpp"
 #include "sweeps/table/aggregate.hpp"
 

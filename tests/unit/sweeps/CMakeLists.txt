@@ -1,3 +1,3 @@
-foreach(part config expand run table)
+foreach(part io config table run)
   add_subdirectory(${part})
 endforeach()

@@ -1,6 +1,6 @@
 // load_config end to end: --set, the sweep block's checks, tables, the default config.
 #include "config_test_support.hpp"
-#include "sweeps/expand/expand.hpp"
+#include "sweeps/config/expand.hpp"
 
 #include <filesystem>
 #include <fstream>

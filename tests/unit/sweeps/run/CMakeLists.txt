@@ -1,7 +1,6 @@
 stringbed_add_tests(test_sweeps_run
-  test_row.cpp
   test_shard.cpp
-  test_partial_file.cpp
+  test_prefix_scan.cpp
   test_runner.cpp
   test_resume.cpp
   test_merge.cpp)

@@ -3,8 +3,8 @@
 // without their timing columns.
 
 #include "sweeps/config/config.hpp"
-#include "sweeps/run/row.hpp"
-#include "sweeps/table/csv.hpp"
+#include "sweeps/io/row.hpp"
+#include "sweeps/io/csv.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 #include <filesystem>

@@ -1,7 +1,7 @@
 #include "run_fixture.hpp"
 #include "sweeps/run/manifest.hpp"
 #include "sweeps/run/merge.hpp"
-#include "sweeps/run/partial_file.hpp"
+#include "sweeps/io/partial_file.hpp"
 #include "sweeps/run/runner.hpp"
 #include "sweeps/table/aggregate.hpp"
 #include "sweeps/config/json_text.hpp"

@@ -1,6 +1,6 @@
 #include "run_fixture.hpp"
-#include "sweeps/expand/expand.hpp"
-#include "sweeps/run/partial_file.hpp"
+#include "sweeps/config/expand.hpp"
+#include "sweeps/io/partial_file.hpp"
 #include "sweeps/run/runner.hpp"
 #include "sweeps/table/aggregate.hpp"
 

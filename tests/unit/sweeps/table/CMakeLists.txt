@@ -1,2 +1,2 @@
-stringbed_add_tests(test_sweeps_table test_csv.cpp test_aggregate.cpp test_compare.cpp test_parse.cpp)
+stringbed_add_tests(test_sweeps_table test_aggregate.cpp test_compare.cpp)
 target_link_libraries(test_sweeps_table PRIVATE stringbed_sweeps)

@@ -1,6 +1,6 @@
 #include "sweeps/table/aggregate.hpp"
 
-#include "sweeps/table/csv.hpp"
+#include "sweeps/io/csv.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 #include <doctest/doctest.h>

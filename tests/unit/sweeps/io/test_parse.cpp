@@ -1,5 +1,5 @@
 // Cells read back as numbers: the whole cell or nothing, whatever the locale.
-#include "sweeps/table/parse.hpp"
+#include "sweeps/io/parse.hpp"
 
 #include <doctest/doctest.h>
 

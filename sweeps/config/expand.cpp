@@ -1,8 +1,8 @@
 #include "expand.hpp"
 
-#include "../config/dotted_path.hpp"
-#include "../config/hash.hpp"
-#include "../config/sweep_spec.hpp"
+#include "dotted_path.hpp"
+#include "hash.hpp"
+#include "sweep_spec.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -1,6 +1,6 @@
 // Expansion: the order list x zip x grid, indices from mixed-radix digits, scenes and hashes.
 #include "../config/config_test_support.hpp"
-#include "sweeps/expand/expand.hpp"
+#include "sweeps/config/expand.hpp"
 
 #include <doctest/doctest.h>
 

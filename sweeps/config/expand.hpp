@@ -9,7 +9,7 @@
 /// of a range axis (axis_values.hpp), so a sweep of a million points costs the memory of its
 /// listed values only.
 
-#include "../config/config.hpp"
+#include "config.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-#include "sweeps/table/csv.hpp"
+#include "sweeps/io/csv.hpp"
 
 #include <doctest/doctest.h>
 

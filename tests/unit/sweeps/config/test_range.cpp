@@ -1,5 +1,5 @@
 // Range axes: values from k, `to` included when landed on, integers kept integers.
-#include "sweeps/expand/range.hpp"
+#include "sweeps/config/range.hpp"
 
 #include <doctest/doctest.h>
 

@@ -1,6 +1,6 @@
 #include "row.hpp"
 
-#include "../table/csv.hpp"
+#include "csv.hpp"
 
 namespace stringbed::sweeps {
 

@@ -2,7 +2,7 @@
 // json is built from a string literal.
 #pragma GCC diagnostic ignored "-Warray-bounds"
 
-#include "sweeps/run/row.hpp"
+#include "sweeps/io/row.hpp"
 
 #include <doctest/doctest.h>
 

@@ -1,6 +1,5 @@
-#include "run_fixture.hpp"
-#include "sweeps/run/partial_file.hpp"
-#include "sweeps/run/prefix_scan.hpp"
+#include "sweeps/io/partial_file.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 #include <doctest/doctest.h>
 
@@ -8,8 +7,8 @@
 #include <unistd.h>
 
 using namespace stringbed::sweeps;
-using stringbed::sweeps::test::ScratchDir;
-using stringbed::sweeps::test::read_text;
+using stringbed::testing::ScratchDir;
+using stringbed::testing::read_text;
 
 TEST_CASE("a partial file appears under its name only on commit")
 {
@@ -92,47 +91,4 @@ TEST_CASE("an output directory that cannot be created is an IoError")
     ScratchDir dir;
     { PartialFile f = PartialFile::create(dir.path(), "file"); f.commit(); }
     CHECK_THROWS_AS(create_output_directory(dir / "file" / "sub"), IoError);
-}
-
-TEST_CASE("prefix scan keeps canonical, accepted, complete rows")
-{
-    ScratchDir dir;
-    const auto file = dir / "p.csv";
-    const std::vector<std::string> header{"point", "v"};
-    const auto accept_all = [](const std::vector<std::string>&) { return true; };
-    {
-        std::ofstream out(file, std::ios::binary);
-        out << "point,v\n0,\"a,b\"\n1,x\n2,to";  // a torn last line
-    }
-    PrefixScan scan = scan_prefix(file, header, accept_all);
-    CHECK(scan.header_ok);
-    CHECK(scan.rows == 2);
-    CHECK(scan.bytes == std::string("point,v\n0,\"a,b\"\n1,x\n").size());
-    CHECK(scan.torn);
-
-    {
-        std::ofstream out(file, std::ios::binary);
-        out << "point,v\n0,a\n1,\"unterminated";  // torn inside a quoted field
-    }
-    scan = scan_prefix(file, header, accept_all);
-    CHECK(scan.rows == 1);
-    CHECK(scan.torn);
-
-    {
-        std::ofstream out(file, std::ios::binary);
-        out << "point,v\n0,a\n1,\"b\"\n2,c\n";  // row 1 is quoted needlessly: not what the writer writes
-    }
-    scan = scan_prefix(file, header, accept_all);
-    CHECK(scan.rows == 1);
-    CHECK(scan.stopped);
-
-    scan = scan_prefix(file, header, [](const std::vector<std::string>& row) { return row[0] != "1"; });
-    CHECK(scan.rows == 1);
-
-    scan = scan_prefix(file, {"other", "v"}, accept_all);
-    CHECK_FALSE(scan.header_ok);
-    CHECK(scan.bytes == 0);
-
-    scan = scan_prefix(dir / "missing.csv", header, accept_all);
-    CHECK_FALSE(scan.header_ok);
 }

@@ -1,0 +1,1 @@
+target_sources(stringbed_sweeps PRIVATE csv.cpp parse.cpp partial_file.cpp row.cpp)

@@ -1,0 +1,2 @@
+stringbed_add_tests(test_sweeps_io test_csv.cpp test_parse.cpp test_row.cpp test_partial_file.cpp)
+target_link_libraries(test_sweeps_io PRIVATE stringbed_sweeps)

@@ -1,3 +1,3 @@
-foreach(part config expand run table)
+foreach(part config expand run table converge)
   add_subdirectory(${part})
 endforeach()

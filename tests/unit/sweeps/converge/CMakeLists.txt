@@ -1,0 +1,2 @@
+stringbed_add_tests(test_sweeps_converge test_converge.cpp)
+target_link_libraries(test_sweeps_converge PRIVATE stringbed_sweeps)

@@ -4,5 +4,6 @@ stringbed_add_tests(test_sweeps_run
   test_partial_file.cpp
   test_runner.cpp
   test_resume.cpp
-  test_merge.cpp)
+  test_merge.cpp
+  test_manifest.cpp)
 target_link_libraries(test_sweeps_run PRIVATE stringbed_sweeps)

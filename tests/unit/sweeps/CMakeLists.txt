@@ -1,3 +1,3 @@
-foreach(part io config table run)
+foreach(part io config table run converge)
   add_subdirectory(${part})
 endforeach()

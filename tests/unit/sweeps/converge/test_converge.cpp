@@ -2,7 +2,8 @@
 // files it writes.
 #include "sweeps/converge/converge.hpp"
 #include "engine/solver/simulate.hpp"
-#include "sweeps/table/csv.hpp"
+#include "sweeps/io/csv.hpp"
+#include "tests/support/csv_records.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 #include <doctest/doctest.h>
@@ -16,6 +17,7 @@
 
 using namespace stringbed;
 using namespace stringbed::sweeps;
+using stringbed::testing::read_records;
 using stringbed::testing::read_text;
 using stringbed::testing::ScratchDir;
 
@@ -38,15 +40,6 @@ ConvergeOptions small_options(std::vector<int> increments, std::vector<double> t
     options.tolerances = std::move(tolerances);
     options.min_time_ms = 0.0;
     return options;
-}
-
-std::vector<std::vector<std::string>> read_records(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    CsvReader reader(in);
-    std::vector<std::vector<std::string>> records;
-    std::vector<std::string> fields;
-    while (reader.next(fields)) records.push_back(fields);
-    return records;
 }
 
 bool starts_with(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }

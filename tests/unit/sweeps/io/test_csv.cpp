@@ -1,4 +1,5 @@
 #include "sweeps/io/csv.hpp"
+#include "tests/support/csv_records.hpp"
 
 #include <doctest/doctest.h>
 
@@ -20,22 +21,7 @@
 #include <unistd.h>
 
 using namespace stringbed::sweeps;
-
-namespace {
-
-std::vector<std::vector<std::string>> read_all(const std::string& text)
-{
-    std::istringstream in(text);
-    CsvReader reader(in);
-    std::vector<std::vector<std::string>> records;
-    std::vector<std::string> fields;
-    while (reader.next(fields)) {
-        records.push_back(fields);
-    }
-    return records;
-}
-
-}  // namespace
+using stringbed::testing::read_records_of_text;
 
 TEST_CASE("format_number: random bit patterns, subnormals included, read back bit for bit")
 {
@@ -142,16 +128,16 @@ TEST_CASE("CsvReader: what csv_row writes reads back unchanged")
     for (const auto& record : records) {
         text += csv_row(record);
     }
-    CHECK(read_all(text) == records);
+    CHECK(read_records_of_text(text) == records);
 }
 
 TEST_CASE("CsvReader: CRLF and LF line ends, last line with or without a break")
 {
-    CHECK(read_all("a,b\r\nc,d\r\n") == std::vector<std::vector<std::string>>{{"a", "b"}, {"c", "d"}});
-    CHECK(read_all("a,b\nc,d") == std::vector<std::vector<std::string>>{{"a", "b"}, {"c", "d"}});
-    CHECK(read_all("").empty());
-    CHECK(read_all("\n") == std::vector<std::vector<std::string>>{{""}});
-    CHECK(read_all("x,\"q\r\nr\"\r\n") == std::vector<std::vector<std::string>>{{"x", "q\r\nr"}});
+    CHECK(read_records_of_text("a,b\r\nc,d\r\n") == std::vector<std::vector<std::string>>{{"a", "b"}, {"c", "d"}});
+    CHECK(read_records_of_text("a,b\nc,d") == std::vector<std::vector<std::string>>{{"a", "b"}, {"c", "d"}});
+    CHECK(read_records_of_text("").empty());
+    CHECK(read_records_of_text("\n") == std::vector<std::vector<std::string>>{{""}});
+    CHECK(read_records_of_text("x,\"q\r\nr\"\r\n") == std::vector<std::vector<std::string>>{{"x", "q\r\nr"}});
 
     std::istringstream in("h1,h2\n1,2\n3,4");
     CsvReader reader(in);

@@ -5,6 +5,7 @@
 #include "sweeps/config/config.hpp"
 #include "sweeps/io/row.hpp"
 #include "sweeps/io/csv.hpp"
+#include "tests/support/csv_records.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 #include <filesystem>
@@ -39,20 +40,9 @@ inline Config small_config(std::vector<std::string> sets = {})
     return load_config(small_sweep, "small_sweep", options);
 }
 
+using stringbed::testing::read_records;
 using stringbed::testing::read_text;
 using stringbed::testing::ScratchDir;
-
-inline std::vector<std::vector<std::string>> read_records(const std::filesystem::path& file)
-{
-    std::ifstream in(file, std::ios::binary);
-    CsvReader reader(in);
-    std::vector<std::vector<std::string>> records;
-    std::vector<std::string> fields;
-    while (reader.next(fields)) {
-        records.push_back(fields);
-    }
-    return records;
-}
 
 /// The file's bytes with every *_ms column removed (each record re-joined as the writer joins it).
 inline std::string without_timings(const std::filesystem::path& file)

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <algorithm>
+#include <charconv>
 #include <set>
 #include <string>
 
@@ -11,23 +12,51 @@ namespace stringbed::sweeps {
 
 namespace {
 
+/// The offset of the '"' that closes the JSON string opening at `open`, or text.size().
+std::size_t string_end(std::string_view text, std::size_t open) {
+    for (std::size_t k = open + 1; k < text.size(); ++k) {
+        if (text[k] == '\\') ++k;
+        else if (text[k] == '"') return k;
+    }
+    return text.size();
+}
+
 /// The first occurrence of `literal` in `text` that is not inside a JSON string.
 std::size_t find_outside_strings(std::string_view text, std::string_view literal) {
-    bool in_string = false;
     for (std::size_t k = 0; k < text.size(); ++k) {
-        const char ch = text[k];
-        if (in_string) {
-            if (ch == '\\') ++k;
-            else if (ch == '"') in_string = false;
-        } else if (ch == '"') {
-            in_string = true;
-        } else if (text.compare(k, literal.size(), literal) == 0) {
-            return k;
-        }
+        if (text[k] == '"') k = string_end(text, k);
+        else if (text.compare(k, literal.size(), literal) == 0) return k;
     }
     return std::string_view::npos;
 }
 
+/// The number literals of well-formed JSON text that are not zero but lie below the smallest
+/// double (4.9e-324) in magnitude: the parser reads them as 0 without a word.
+std::vector<std::string_view> underflowing_numbers(std::string_view text) {
+    std::vector<std::string_view> found;
+    for (std::size_t k = 0; k < text.size(); ++k) {
+        const char ch = text[k];
+        if (ch == '"') {
+            k = string_end(text, k);
+            continue;
+        }
+        if (ch != '-' && (ch < '0' || ch > '9')) continue;
+        // Outside strings, well-formed JSON has digits and '-' only in numbers.
+        std::size_t end = k;
+        bool nonzero = false, exponent = false;
+        for (; end < text.size(); ++end) {
+            const char c = text[end];
+            if (c == 'e' || c == 'E') exponent = true;
+            else if (!exponent && c >= '1' && c <= '9') nonzero = true;
+            else if (!(c == '-' || c == '+' || c == '.' || (c >= '0' && c <= '9'))) break;
+        }
+        double value = 0.0;
+        const auto result = std::from_chars(text.data() + k, text.data() + end, value);
+        if (nonzero && result.ec == std::errc::result_out_of_range) found.push_back(text.substr(k, end - k));
+        k = end - 1;
+    }
+    return found;
+}
 
 /// Length of the UTF-8 sequence at `p` (1..4), or 0 when the bytes there are not well-formed
 /// UTF-8 (RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF).
@@ -327,6 +356,11 @@ std::optional<nlohmann::json> parse_json_text(std::string_view text, std::vector
             out.push_back(std::move(d));
             return std::nullopt;
         }
+        const std::vector<std::string_view> tiny = underflowing_numbers(text);
+        for (const std::string_view literal : tiny)
+            out.push_back(at(text, static_cast<std::size_t>(literal.data() - text.data()),
+                             "number " + std::string(literal) + " is below the smallest double (4.9e-324) and would read as 0"));
+        if (!tiny.empty()) return std::nullopt;
         return document;
     } catch (const nlohmann::json::out_of_range& e) {
         // A number literal beyond the range of a double: "number overflow parsing '1e400'".

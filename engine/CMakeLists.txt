@@ -10,6 +10,7 @@ add_library(stringbed_engine
   solver/plan.cpp
   solver/mmatrix_lu.cpp
   solver/ordered_ldlt.cpp
+  solver/result.cpp
   solver/load_path.cpp
   solver/simulate.cpp)
 target_include_directories(stringbed_engine PUBLIC ${PROJECT_SOURCE_DIR})

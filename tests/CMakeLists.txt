@@ -8,7 +8,9 @@ function(stringbed_add_tests name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:stringbed_doctest_main>)
   target_link_libraries(${name} PRIVATE doctest::doctest stringbed_warnings)
   target_compile_definitions(${name} PRIVATE STRINGBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  doctest_discover_tests(${name} ADD_LABELS 1)
+  # A name the filter does not match (ctest splits a name at ';') would run no test case and pass.
+  doctest_discover_tests(${name} ADD_LABELS 1
+    PROPERTIES FAIL_REGULAR_EXPRESSION "test cases: *0 [|]")
 endfunction()
 
 # Debian's python3 packages (python3-numpy, python3-matplotlib) are installed for /usr/bin/python3;

@@ -55,7 +55,7 @@ private:
 };
 
 /// One swept parameter: a dotted path into the document ("scene.mains.tension_N") and its values
-/// (a range's computed on demand, see expand/axis_values.hpp).
+/// (a range's computed on demand, see axis_values.hpp).
 struct Axis {
     std::string path;
     AxisValues values;

@@ -19,16 +19,16 @@ nlohmann::json::json_pointer scene_pointer(const std::string& path) {
 }
 
 /// What a value contributes to the kind of its scene (Expansion::representatives).
-std::string kind_of(const nlohmann::json& value) {
+std::string scene_kind_of(const nlohmann::json& value) {
     if (value.is_number()) return "#";
     if (value.is_object()) {
         std::string kind = "{";
-        for (const auto& [key, member] : value.items()) kind += nlohmann::json(key).dump() + ":" + kind_of(member) + ",";
+        for (const auto& [key, member] : value.items()) kind += nlohmann::json(key).dump() + ":" + scene_kind_of(member) + ",";
         return kind + "}";
     }
     if (value.is_array()) {
         std::string kind = "[";
-        for (const auto& member : value) kind += kind_of(member) + ",";
+        for (const auto& member : value) kind += scene_kind_of(member) + ",";
         return kind + "]";
     }
     return value.dump();
@@ -47,7 +47,7 @@ std::vector<std::size_t> first_of_each_kind(std::size_t count, Kind kind) {
 /// The first index of each kind of value of one axis; a range has numbers only.
 std::vector<std::size_t> first_of_each_kind(const AxisValues& values) {
     if (values.computed()) return {0};
-    return first_of_each_kind(values.size(), [&values](std::size_t k) { return kind_of(values[k]); });
+    return first_of_each_kind(values.size(), [&values](std::size_t k) { return scene_kind_of(values[k]); });
 }
 
 }  // namespace
@@ -159,7 +159,7 @@ std::vector<std::size_t> Expansion::representatives(std::size_t limit) const {
     const std::vector<std::size_t> entries =
         m_sweep.list.empty() ? std::vector<std::size_t>{0}
                              : first_of_each_kind(m_sweep.list.size(), [this](std::size_t l) {
-                                   return kind_of(m_sweep.list[l]);
+                                   return scene_kind_of(m_sweep.list[l]);
                                });
     const std::size_t zip_size = m_sweep.zip.empty() ? 1 : m_sweep.zip.front().values.size();
     std::vector<std::size_t> zips{0};
@@ -168,7 +168,7 @@ std::vector<std::size_t> Expansion::representatives(std::size_t limit) const {
         // listed axes can have more than one kind, so only their values are looked at.
         zips = first_of_each_kind(zip_size, [this](std::size_t z) {
             std::string kind;
-            for (const auto& axis : m_sweep.zip) kind += (axis.values.computed() ? "#" : kind_of(axis.values[z])) + ";";
+            for (const auto& axis : m_sweep.zip) kind += (axis.values.computed() ? "#" : scene_kind_of(axis.values[z])) + ";";
             return kind;
         });
     }

@@ -30,8 +30,9 @@ std::size_t find_outside_strings(std::string_view text, std::string_view literal
     return std::string_view::npos;
 }
 
-/// The number literals of well-formed JSON text that are not zero but lie below the smallest
-/// double (4.9e-324) in magnitude: the parser reads them as 0 without a word.
+/// The number literals of well-formed JSON text that are not zero but round to 0 as a double
+/// (below half the smallest one, 4.9e-324, in magnitude): the parser reads them as 0 without a
+/// word.
 std::vector<std::string_view> underflowing_numbers(std::string_view text) {
     std::vector<std::string_view> found;
     for (std::size_t k = 0; k < text.size(); ++k) {
@@ -357,9 +358,13 @@ std::optional<nlohmann::json> parse_json_text(std::string_view text, std::vector
             return std::nullopt;
         }
         const std::vector<std::string_view> tiny = underflowing_numbers(text);
-        for (const std::string_view literal : tiny)
-            out.push_back(at(text, static_cast<std::size_t>(literal.data() - text.data()),
-                             "number " + std::string(literal) + " is below the smallest double (4.9e-324) and would read as 0"));
+        constexpr std::size_t listed = 10;  // the rest are counted
+        for (std::size_t k = 0; k < std::min(tiny.size(), listed); ++k)
+            out.push_back(at(text, static_cast<std::size_t>(tiny[k].data() - text.data()),
+                             "number " + std::string(tiny[k]) +
+                                 " is too small for a double and would read as 0 (the smallest is 4.9e-324)"));
+        if (tiny.size() > listed)
+            out.push_back({"", 0, 0, "... and " + std::to_string(tiny.size() - listed) + " more numbers too small for a double"});
         if (!tiny.empty()) return std::nullopt;
         return document;
     } catch (const nlohmann::json::out_of_range& e) {

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// JSON text to a document, refusing what the JSON parser should never be given: files above
-/// max_text_bytes, bytes that are not UTF-8, nesting deeper than max_depth, NaN and Infinity.
-/// Every refusal and syntax error names its line and column.
+/// max_text_bytes, bytes that are not UTF-8, nesting deeper than max_depth, NaN and Infinity;
+/// and what it would read wrongly: a repeated key, a number too large for a double or too small
+/// for one (but 0). Every refusal and syntax error names its line and column.
 
 #include "config.hpp"
 
@@ -38,8 +39,9 @@ std::size_t locate(std::string_view text, std::string_view pointer);
 /// manifest, which holds the config with every default filled in) is not.
 enum class TextLimit { config, none };
 
-/// Parses `text`. On failure appends one Diagnostic (with line and column) to `out` and returns
-/// nothing. A duplicated key in an object is also a failure (the parser would keep only one).
+/// Parses `text`. On failure appends one Diagnostic (with line and column) to `out`, or one per
+/// number too small for a double (the first ten, then a count), and returns nothing. A duplicated
+/// key in an object is also a failure (the parser would keep only one).
 std::optional<nlohmann::json> parse_json_text(std::string_view text, std::vector<Diagnostic>& out,
                                              TextLimit limit = TextLimit::config);
 

@@ -67,7 +67,7 @@ private:
 };
 
 /// The checks write_tables makes before reading any row, against the header points.csv will have
-/// (points_header() of run/row.hpp), so that a run can refuse a bad table before it starts.
+/// (points_header() of io/row.hpp), so that a run can refuse a bad table before it starts.
 /// Throws std::runtime_error with the same messages, naming the columns "of points.csv".
 void check_tables(const std::vector<TableSpec>& tables, const std::vector<std::string>& header);
 

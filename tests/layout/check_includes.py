@@ -2,7 +2,8 @@
 """Checks the source tree's layering from its #include lines.
 
 - engine/ is the numerical core: it includes only itself, the standard library and Eigen (no
-  JSON, no files, no threads of its own).
+  JSON, no files, no threads of its own). Project headers count however they are included
+  ("..." or <...>).
 - sweeps/ is split into folders that include only from the folders before them
   (sweeps/CMakeLists.txt lists them in that order and says what each holds); converge needs io
   alone.
@@ -22,8 +23,17 @@ SWEEPS_ALLOWED = {
     "run": {"io", "config", "table"},
     "converge": {"io"},
 }
-# Headers the engine must not include: JSON, files, threads, command lines.
-ENGINE_FORBIDDEN = re.compile(r"^(nlohmann/|tbb/|oneapi/|CLI/|fstream$|filesystem$|thread$|iostream$)")
+# The headers of the C++20 standard library the engine may include: all but files, streams to the
+# terminal, threads and synchronisation (a point runs on one thread; the sweeps run the threads).
+ENGINE_STANDARD = set("""
+    algorithm any array bit bitset cassert cctype cerrno cfloat charconv chrono cinttypes climits
+    cmath compare complex concepts cstddef cstdint cstdlib cstring deque exception execution
+    format forward_list functional initializer_list iomanip ios iosfwd istream iterator limits
+    list locale map memory memory_resource new numbers numeric optional ostream queue random
+    ranges ratio regex set source_location span sstream stack stdexcept string string_view
+    system_error tuple type_traits typeindex typeinfo unordered_map unordered_set utility
+    valarray variant vector version
+""".split())
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 
@@ -54,11 +64,13 @@ def main():
     for path in sources:
         top = path.relative_to(root).parts[0]
         for number, quoted, name in includes(path):
-            if not quoted:
-                if top == "engine" and ENGINE_FORBIDDEN.match(name):
-                    report(path, number, f"the engine includes <{name}>")
+            project = name.startswith(("engine/", "sweeps/", "tools/", "tests/"))
+            if not quoted and not project:
+                if top == "engine" and not (name.startswith("Eigen/") or name in ENGINE_STANDARD):
+                    report(path, number, f"the engine includes <{name}>: only the standard library "
+                                         "(no files, threads or terminal) and Eigen")
                 continue
-            target = (root / name) if name.startswith(("engine/", "sweeps/")) else (path.parent / name)
+            target = (root / name) if project else (path.parent / name)
             target = target.resolve()
             if not target.is_file():
                 report(path, number, f'"{name}" does not exist')
@@ -75,8 +87,9 @@ def main():
                 continue
             part, other = path.relative_to(root).parts[1], where[1]
             if other != part and other not in SWEEPS_ALLOWED.get(part, set()):
-                report(path, number, f'sweeps/{part} includes "{name}" from sweeps/{other}, '
-                                     f"which may include only from {sorted(SWEEPS_ALLOWED.get(part, set())) or 'none'}")
+                allowed = ", ".join(sorted(SWEEPS_ALLOWED.get(part, set()))) or "no other sweeps folder"
+                report(path, number, f'sweeps/{part} includes "{name}" from sweeps/{other}; '
+                                     f"it may include from {allowed} only")
     for line in problems:
         print(line)
     print(f"checked {len(sources)} files: {len(problems)} problem(s)")

@@ -97,7 +97,7 @@ status=0
 case $kind in
 asan_ubsan)
     ctest --test-dir "$build_dir" -j2 --timeout 300 --output-on-failure \
-          -E '^(sanitizers|fuzz|slurm)\.' -LE '^(plot|schema)$' || status=$?
+          -E '^(sanitizers|fuzz|slurm)\.' -LE '^(plot|schema|layout)$' || status=$?
     ;;
 tsan)
     # The suppressions must leave a real race reported and hide the TBB hand-offs.

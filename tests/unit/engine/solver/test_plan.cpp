@@ -60,7 +60,7 @@ TEST_CASE("a normal load needs one linear z solve: the same as every increment o
     check_same(pruned, all);
 }
 
-TEST_CASE("an oblique load needs no y solve; mu = 0 needs no friction state") {
+TEST_CASE("an oblique load needs no y solve, and mu = 0 needs no friction state") {
     for (Method method : {Method::paper, Method::adaptive}) {
         // Without friction only the main's lateral springs hold the loaded crossing: at 30 degrees
         // it would slide past its neighbours (collapsed_segment), so that case is loaded at 10.

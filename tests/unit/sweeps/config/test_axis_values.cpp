@@ -1,6 +1,6 @@
 // Axis values: a range kept as its rule, its values computed from their index, stored as the
 // schema normalises them; listed values as listed.
-#include "../config/config_test_support.hpp"
+#include "config_test_support.hpp"
 #include "sweeps/config/axis_values.hpp"
 #include "sweeps/config/expand.hpp"
 

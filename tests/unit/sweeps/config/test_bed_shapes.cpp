@@ -68,7 +68,7 @@ TEST_CASE("ellipse and superellipse: explicit offsets from the centre lines") {
     CHECK(s.bed.area_mm2 == doctest::Approx(4.0 * 100.0 * 150.0 * g).epsilon(1e-12));
 }
 
-TEST_CASE("superellipse by head size and proportions is the preset it describes; preset by name") {
+TEST_CASE("superellipse by head size and proportions is the preset it describes, and so is the preset by name") {
     for (const Preset& p : presets()) {
         INFO(std::string(p.name));
         const Scene by_numbers = loaded_scene(with_bed(

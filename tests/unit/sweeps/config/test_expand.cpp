@@ -1,5 +1,5 @@
 // Expansion: the order list x zip x grid, indices from mixed-radix digits, scenes and hashes.
-#include "../config/config_test_support.hpp"
+#include "config_test_support.hpp"
 #include "sweeps/config/expand.hpp"
 
 #include <doctest/doctest.h>
@@ -43,7 +43,7 @@ TEST_CASE("grid: cartesian product, last axis fastest") {
     CHECK(s["crosses"]["tension_N"] == 200.0);  // untouched
 }
 
-TEST_CASE("list x zip x grid: list outermost, then zip, grid fastest; columns list, zip, grid") {
+TEST_CASE("list x zip x grid: list outermost, then zip, grid fastest, and columns list, zip, grid") {
     const Expansion e(config_with(R"("sweep": {
       "grid": [{"path": "scene.mains.tension_N", "values": [180, 220]}],
       "zip":  [{"path": "scene.mains.diameter_mm", "values": [1.2, 1.3]},

@@ -57,24 +57,32 @@ TEST_CASE("a number beyond the range of a double is an error, not infinity") {
     CHECK(d.message == "number 1e400 is beyond the range of a double");
 }
 
-TEST_CASE("a number too small for a double is an error, not 0; subnormals and zeros are numbers") {
-    // 1e-400 and 2.4e-324 round to 0 (the smallest double is 4.9e-324): read silently, a
-    // friction of 1e-400 would become none at all.
+TEST_CASE("a number too small for a double is an error, not 0, while subnormals and zeros are numbers") {
+    // 1e-400 and 2.4e-324 round to 0 (the smallest double is 4.9e-324, and a value below half
+    // of it rounds down): read silently, a friction of 1e-400 would become none at all.
     const auto d = only_problem("{\"name\": \"t\",\n \"mu\": [1, -1e-400]}");
     CHECK(d.line == 2);
-    CHECK(d.column == 13);
-    CHECK(d.message == "number -1e-400 is below the smallest double (4.9e-324) and would read as 0");
+    CHECK(d.column == 12);  // the '-': ' "mu": [1, ' is 11 characters
+    CHECK(d.message == "number -1e-400 is too small for a double and would read as 0 (the smallest is 4.9e-324)");
     std::vector<Diagnostic> out;
     CHECK_FALSE(parse_json_text("[2.4e-324, 1E-999]", out).has_value());
     CHECK(out.size() == 2);  // each such number is reported
     out.clear();
+    // Ten are listed, the rest counted in one more line.
+    std::string many = "[";
+    for (int k = 0; k < 12; ++k) many += (k ? ", " : "") + std::string("1e-400");
+    CHECK_FALSE(parse_json_text(many + "]", out).has_value());
+    REQUIRE(out.size() == 11);
+    CHECK(out.back().message == "... and 2 more numbers too small for a double");
+    out.clear();
     // Representable however small, or zero however written; inside a string it is text.
-    const auto parsed = parse_json_text(R"([4.9e-324, 1e-320, 0e-999, -0.000e-500, 0, "1e-400"])", out);
+    const auto parsed = parse_json_text(R"([4.9e-324, 3e-324, 1e-320, 0e-999, -0.000e-500, 0, "1e-400", {"2e-999": 1}])", out);
     REQUIRE(parsed.has_value());
     CHECK(out.empty());
     CHECK((*parsed)[0].get<double>() == std::numeric_limits<double>::denorm_min());
-    CHECK((*parsed)[1].get<double>() > 0.0);
-    CHECK((*parsed)[2].get<double>() == 0.0);
+    CHECK((*parsed)[1].get<double>() == std::numeric_limits<double>::denorm_min());  // rounds up
+    CHECK((*parsed)[2].get<double>() > 0.0);
+    CHECK((*parsed)[3].get<double>() == 0.0);
 }
 
 TEST_CASE("bytes that are not UTF-8 are refused with their position") {

@@ -177,7 +177,7 @@ TEST_CASE("a converge study of an oblique load: errors against the reference fal
 
 TEST_CASE("a converge study whose reference fails throws std::runtime_error naming the status") {
     SUBCASE("a load that slides a segment shut") {
-        // engine/solver/test_plan.cpp: at 45 degrees the specimen's exact path collapses a
+        // tests/unit/engine/solver/test_plan.cpp: at 45 degrees the specimen's exact path collapses a
         // segment before 100 N, so the adaptive reference cannot reach full load.
         CHECK(contains(reference_failure(specimen(45.0)), to_string(Status::collapsed_segment)));
     }

@@ -46,7 +46,7 @@ TEST_CASE("parameter cells: strings bare, numbers shortest round-trip")
     CHECK(parameter_cell(nlohmann::json()).empty());  // no value: a list path an entry leaves unset
 }
 
-TEST_CASE("a failed point keeps status, message and plan; its numeric cells are empty")
+TEST_CASE("a failed point keeps status, message and plan, and its numeric cells are empty")
 {
     PointRecord record;
     record.index = 7;

@@ -114,7 +114,7 @@ TEST_CASE("write_tables: summary.csv")
           "status=not_converged,1,,,,,\n");
 }
 
-TEST_CASE("write_tables: summary of a sweep whose points all failed; statuses sorted, ok first")
+TEST_CASE("write_tables: summary of a sweep whose points all failed, statuses sorted, ok first")
 {
     const ScratchDir dir;
     const auto points = dir.write("points.csv",

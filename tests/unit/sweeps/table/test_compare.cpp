@@ -43,7 +43,7 @@ bool contains(const std::string& text, const std::string& part)
 
 }  // namespace
 
-TEST_CASE("compare: identical files are equal; timings are ignored")
+TEST_CASE("compare: identical files are equal, timings ignored")
 {
     const std::string a = std::string(header) + "0,h,150,ok,,12.5,3,1e-15,z-linear,10\n";
     const std::string b = std::string(header) + "0,h,150,ok,,12.5,3,1e-15,z-linear,9999\n";
@@ -136,7 +136,7 @@ TEST_CASE("compare: text compares exactly")
                   outcome.text);
 }
 
-TEST_CASE("compare: rows pair up by point; missing rows and columns are differences")
+TEST_CASE("compare: rows pair up by point, and missing rows and columns are differences")
 {
     CHECK(compare_texts("point,v\n0,1\n1,2\n", "point,v\n1,2\n0,1\n").code == compare_equal);
 
@@ -184,7 +184,7 @@ TEST_CASE("compare: the list of differences is capped and the rest counted")
     CHECK_MESSAGE(contains(outcome.text, "different: 30 differences in 1 file"), outcome.text);
 }
 
-TEST_CASE("compare: directories compare every shared csv; a file in one only is a difference")
+TEST_CASE("compare: directories compare every shared csv, and a file in one only is a difference")
 {
     const ScratchDir dir;
     dir.write("a/points.csv", "point,v\n0,1\n");

@@ -8,7 +8,7 @@ Usage: tools/plot.py SUBCOMMAND ... --out FILE   (FILE ends in .png, .svg or .pd
   curves DIR [--label-by PATH]                            force-deflection curves (Figures 8, 13)
   series DIR --x PATH --y COLUMN [--group PATH]           an output against a swept parameter (Figures 9, 14)
   heatmap DIR [--bed bed.csv] [--value COLUMN]            one value per loaded crossing over the head
-  workprecision TABLE.csv                                 error against wall time, one line per method
+  workprecision TABLE.csv                                 error against CPU time, one line per method
 
 DIR is the output directory of `stringbed run` (points.csv, field.csv, curve.csv, manifest.json).
 A missing file or column, or a point or value that is not there, is reported on one line and
@@ -999,7 +999,8 @@ def build_parser():
         command.add_argument("--where", action="append", metavar="PATH=VALUE",
                              help="keep only the points with this swept value (repeatable)")
 
-    work = add("workprecision", cmd_workprecision, "error against wall time, log-log, one line per method")
+    work = add("workprecision", cmd_workprecision,
+               "error against CPU time (cpu_ms; wall_ms in an older table), log-log, one line per method")
     work.add_argument("table", metavar="TABLE.csv", help="table of stringbed converge")
     return parser
 

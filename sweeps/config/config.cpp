@@ -311,7 +311,14 @@ Config load_config(std::string_view text, std::string_view source, const LoadOpt
     };
     if (document.is_object() && clean("/sweep")) {
         config.sweep = read_sweep(document, schema, options, problems);
-        config.tables = read_tables(document, config.sweep, problems);  // needs only the paths
+        // The tables name swept paths: read when the sweep's paths are good and no top-level key
+        // is unknown (a misspelt "sweep"), so that a typo is reported once, and never suggested
+        // as the fix of another key.
+        const bool unknown_top_key = std::any_of(problems.begin(), problems.end(), [](const Diagnostic& d) {
+            return d.pointer.rfind('/') == 0 && d.message.rfind("unknown key", 0) == 0;
+        });
+        if (clean("/sweep") && !unknown_top_key)
+            config.tables = read_tables(document, config.sweep, problems);  // needs only the paths
     }
     if (problems.empty()) {
         // Notes for editors and readers: where the file lies or how it is described must not

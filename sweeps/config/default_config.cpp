@@ -6,7 +6,7 @@ std::string_view default_config_text() {
     // The specimen of the paper's loading tests (16 x 16 strings 12 mm apart, 100 N at crossing
     // (8, 8), alpha 0.6) and its Figure 9: stiffness against string tension.
     return R"json({
-  "name": "paper-specimen-tension",
+  "name": "default-specimen-tension",
   "scene": {
     "bed":      { "shape": "rectangle", "mains": 16, "crosses": 16,
                   "main_spacing_mm": 12.0, "cross_spacing_mm": 12.0 },

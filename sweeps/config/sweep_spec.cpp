@@ -323,6 +323,8 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
     for (const auto& p : swept) listed += (listed.empty() ? "" : ", ") + p;
     if (listed.empty()) listed = "none: the config has no sweep";
     const auto check_swept = [&](const std::string& path, const std::string& pointer) {
+        // A value the schema refused already (not a dotted path) is reported once.
+        if (std::any_of(out.begin(), out.end(), [&](const Diagnostic& d) { return d.pointer == pointer; })) return;
         for (const auto& p : swept)
             if (p == path) return;
         out.push_back({pointer, 0, 0, "\"" + path + "\" is not a swept parameter" + suggestion(path, swept) +

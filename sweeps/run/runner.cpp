@@ -327,6 +327,21 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     summary.dir = options.shard ? options.out_dir / options.shard->dir_name() : options.out_dir;
     const fs::path& dir = summary.dir;
 
+    // A shard's folder goes inside --out, where merge will look for it: refused at once when --out
+    // holds a finished run that is not sharded, whose folder merge refuses (only after every
+    // shard's work). An interrupted one cannot be told from an interrupted merge: merge judges it.
+    if (options.shard && fs::exists(options.out_dir / manifest_name)) {
+        bool unsharded = true;  // a manifest that cannot be read is not a merge's either
+        try {
+            const Manifest top = read_manifest(options.out_dir / manifest_name);
+            unsharded = top.merged_shards == 0 && !top.shard;
+        } catch (const std::runtime_error&) {
+        }
+        if (unsharded)
+            throw OutputExists(options.out_dir.string() +
+                               " holds an unsharded run's results; write the shards to a folder of their own");
+    }
+
     // What the directory already holds decides whether we may write there.
     const bool finished = fs::exists(dir / manifest_name);
     const bool partial = fs::exists(partial_path(dir, points_name));

@@ -87,6 +87,10 @@ version_and_plan)
     # A negative count is refused, not read as the largest unsigned value.
     expect_exit 2 "$stringbed" bed --point -1
     expect_in stderr "stringbed: --point: expected a count (0 or more), got '-1'"
+    # A shard that is not one is a bad option like any other, and nothing is written.
+    expect_exit 2 "$stringbed" run --shard 4/4 --out shard-out
+    expect_in stderr "stringbed: --shard: expected 0 <= K < N, got '4/4' (stringbed --help)"
+    [[ ! -e shard-out ]] || fail "--shard 4/4 created its output directory"
     ;;
 
 run_default)

@@ -147,7 +147,8 @@ int run_command(const RunArgs& args)
             options.shard = sweeps::parse_shard(args.shard);
         }
     } catch (const std::invalid_argument& error) {
-        report_error(error.what());
+        // A value of K/N that is not one is a bad option, reported as the parser reports one.
+        report_error(std::string(error.what()) + (args.shard == "slurm" ? "" : " (stringbed --help)"));
         return exit_usage;
     }
     options.out_dir = args.out_dir.empty() ? std::filesystem::path("results/runs") / config->name

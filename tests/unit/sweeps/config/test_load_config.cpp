@@ -3,6 +3,7 @@
 #include "sweeps/config/expand.hpp"
 
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 
@@ -291,9 +292,34 @@ TEST_CASE("Config::hash is FNV-1a 64 of the document's dump") {
     CHECK(load_config(specimen("", R"("at": {"main": 8, "cross": 9})"), "t.json").hash != c.hash);
 }
 
-TEST_CASE("every shipped config loads, with no problem") {
+TEST_CASE("a typo in the sweep or a misspelt sweep key is reported once, not again through the tables") {
+    const std::string table = R"("tables": [{"name": "k", "value": "stiffness_N_per_mm", "rows": "scene.mains.tension_N"}],)";
+    // The axis path is wrong: the table's rows are not checked against it (nor offered as its fix).
+    const auto misspelt_path = problems_of(specimen(
+        R"("sweep": {"grid": [{"path": "scene.mains.tension_n", "values": [180, 200]}]},)" + table));
+    REQUIRE(misspelt_path.size() == 1);
+    CHECK(misspelt_path[0].pointer == "/sweep/grid/0/path");
+    CHECK(contains(misspelt_path[0].message, "did you mean \"scene.mains.tension_N\"?"));
+    // "sweeps" for "sweep": the config has no sweep, which is not news to report.
+    const auto misspelt_key = problems_of(specimen(
+        R"("sweeps": {"grid": [{"path": "scene.mains.tension_N", "values": [180, 200]}]},)" + table));
+    REQUIRE(misspelt_key.size() == 1);
+    CHECK(misspelt_key[0].pointer == "/sweeps");
+    // Rows that the schema refuses (not a dotted path) are reported once, by the schema.
+    const auto not_a_path = problems_of(specimen(
+        R"("sweep": {"grid": [{"path": "scene.mains.tension_N", "values": [180, 200]}]},
+           "tables": [{"name": "k", "value": "stiffness_N_per_mm", "rows": "mains tension"}],)"));
+    REQUIRE(not_a_path.size() == 1);
+    CHECK(not_a_path[0].pointer == "/tables/0/rows");
+}
+
+TEST_CASE("every shipped config loads, with no problem, and names a results folder of its own") {
     namespace fs = std::filesystem;
     std::size_t loaded = 0;
+    // A config's name is its default results folder (results/runs/NAME): two configs of one name
+    // would refuse each other's finished runs there.
+    std::map<std::string, std::string> names{{load_config(default_config_text(), "<embedded default>").name,
+                                              "<embedded default>"}};
     for (const auto& entry : fs::recursive_directory_iterator(STRINGBED_SOURCE_DIR "/configs")) {
         if (entry.path().extension() != ".json" || entry.path().parent_path().filename() == "schema") continue;
         std::ifstream in(entry.path(), std::ios::binary);
@@ -301,7 +327,9 @@ TEST_CASE("every shipped config loads, with no problem") {
         text << in.rdbuf();
         INFO(entry.path().string());
         try {
-            (void)load_config(text.str(), entry.path().string());
+            const Config c = load_config(text.str(), entry.path().string());
+            const auto [it, fresh] = names.emplace(c.name, entry.path().string());
+            if (!fresh) FAIL("the name \"" << c.name << "\" is also " << it->second << "'s");
             ++loaded;
         } catch (const ConfigError& e) {
             FAIL(e.what());

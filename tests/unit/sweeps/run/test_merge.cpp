@@ -324,3 +324,32 @@ TEST_CASE("a shard writes into its own folder and resumes there")
     }
     CHECK_THROWS_AS(run_shard(config, dir.path(), 1, 2), OutputExists);
 }
+
+TEST_CASE("a shard is refused at once in a folder that holds a finished unsharded run, not in a merged one")
+{
+    // merge refuses such a folder ("holds an unsharded run's results"): the shards' work would be
+    // lost, so the shard is refused before it starts, and its folder is not created.
+    const Config config = small_config();
+    ScratchDir dir;
+    {
+        RunOptions options;
+        options.out_dir = dir.path();
+        run_sweep(config, options);
+    }
+    try {
+        run_shard(config, dir.path(), 0, 2);
+        FAIL("the shard ran");
+    } catch (const OutputExists& e) {
+        CHECK(std::string(e.what()) ==
+              dir.path().string() + " holds an unsharded run's results; write the shards to a folder of their own");
+    }
+    CHECK_FALSE(fs::exists(dir / "shard-0-of-2"));
+
+    // A folder that holds a merge of the shards takes them again (a task run a second time).
+    ScratchDir merged;
+    run_shard(config, merged.path(), 0, 2);
+    run_shard(config, merged.path(), 1, 2);
+    (void)merge_shards(merged.path());
+    fs::remove_all(merged / "shard-1-of-2");
+    CHECK_NOTHROW(run_shard(config, merged.path(), 1, 2));
+}

@@ -52,7 +52,21 @@ std::string apply_set(json& document, const std::string& set, const Schema& sche
     if (equals == std::string::npos || equals == 0) return fail("expected PATH=VALUE, e.g. scene.load.angle_deg=30");
     const std::string path = set.substr(0, equals);
     const std::string text = set.substr(equals + 1);
-    if (schema.node_at(path) == nullptr) return fail("unknown path \"" + path + "\"" + suggestion(path, schema.paths()));
+    if (schema.node_at(path) == nullptr) {
+        // A path through an array ("sweep.grid.0.values") names no key: the array is set whole.
+        const auto parts = split_path(path);
+        const auto item = std::find_if(parts.begin(), parts.end(), [](const std::string& part) {
+            return !part.empty() && std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
+        });
+        if (item != parts.end() && item != parts.begin()) {
+            std::string whole;
+            for (auto p = parts.begin(); p != item; ++p) whole += (whole.empty() ? "" : ".") + *p;
+            if (schema.node_at(whole) != nullptr)
+                return fail("unknown path \"" + path + "\": an array's items cannot be set one by one; set the whole array (" +
+                            whole + "=[...])");
+        }
+        return fail("unknown path \"" + path + "\"" + suggestion(path, schema.paths()));
+    }
     static const std::regex json_number(R"(\s*-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?\s*)");
     std::vector<Diagnostic> not_json;
     const auto parsed = parse_json_text(text, not_json);

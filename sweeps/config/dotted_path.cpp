@@ -52,6 +52,12 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string nearest(std::string_view name, const std::vector<std::string>& candidates) {
+    // A name that a candidate extends past a separator ("16x19" of "16x19-100") means that one,
+    // however far it is in edits: the first such candidate, in the order given.
+    for (const auto& c : candidates)
+        if (c.size() > name.size() && !name.empty() && c.compare(0, name.size(), name) == 0 &&
+            std::string_view("-._").find(c[name.size()]) != std::string_view::npos)
+            return c;
     const std::size_t allowed = std::max<std::size_t>(2, name.size() / 3);
     std::string best;
     std::size_t best_distance = allowed + 1;

@@ -24,8 +24,9 @@ std::string escape_token(std::string_view token);
 /// Levenshtein distance between two strings.
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
-/// The candidate nearest to `name`, when it is near enough to be a plausible typo (at most a
-/// third of the name's length, and at least 2 edits allowed); empty otherwise.
+/// The first candidate that extends `name` past a separator ('-', '.' or '_': "16x19" of
+/// "16x19-100"); else the candidate nearest to `name`, when it is near enough to be a plausible
+/// typo (at most a third of the name's length, and at least 2 edits allowed); empty otherwise.
 std::string nearest(std::string_view name, const std::vector<std::string>& candidates);
 
 /// " did you mean \"X\"?" for the nearest candidate, or "" when there is none near.

@@ -136,11 +136,11 @@ int plan_command(const PlanArgs& args)
         if (calibration.failed > 0) {
             out << " (" << calibration.failed << " failed)";
         }
-        out << '\n' << "estimated run time: " << duration_text(estimate_s) << " with " << jobs << " threads\n";
+        out << '\n' << "estimated run time: " << duration_text(estimate_s) << " with " << jobs << (jobs == 1 ? " thread\n" : " threads\n");
     } else {
         out << "calibration: " << done << " points done; point " << done << " still running after "
             << duration_text(std::chrono::duration<double>(patience).count()) << '\n'
-            << "estimated run time: more than " << duration_text(estimate_s) << " with " << jobs << " threads\n";
+            << "estimated run time: more than " << duration_text(estimate_s) << " with " << jobs << (jobs == 1 ? " thread\n" : " threads\n");
     }
     std::cout << out.str() << std::flush;
     if (!finished) {

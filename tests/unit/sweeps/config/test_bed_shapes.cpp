@@ -102,6 +102,9 @@ TEST_CASE("bed keys: each shape takes its own, with the nearest name for a typo"
     };
     // An unknown preset suggests the nearest name.
     CHECK(contains(one(R"("shape": "preset", "preset": "16x19-10")", "/scene/bed/preset"), "did you mean \"16x19-100\"?"));
+    // A pattern without its head size means the preset of that pattern, not the nearest pattern
+    // in edits ("16x16" is one edit from "16x19"): the first preset it begins, in the schema's order.
+    CHECK(contains(one(R"("shape": "preset", "preset": "16x19")", "/scene/bed/preset"), "did you mean \"16x19-100\"?"));
     // A preset takes nothing else; a rectangle's margin is not an ellipse's key; exponent is the superellipse's.
     CHECK(contains(one(R"("shape": "preset", "preset": "16x19-100", "mains": 16)", "/scene/bed/mains"), "unknown key \"mains\""));
     CHECK(contains(one(R"("shape": "ellipse", "length_mm": 300, "width_mm": 240, "mains": 3, "main_spacing_mm": 10,

@@ -51,6 +51,13 @@ TEST_CASE("--set: an unknown path suggests the nearest, a bad value is checked l
     CHECK(problems[0].line == 0);
     CHECK(problems[1].line == 0);
     CHECK(problem_at(problems, "/scene/load/force_N").message == "must be > 0, got -1.0 (from --set)");
+    // A path into an array is not a key: the message says to set the array whole.
+    LoadOptions item;
+    item.sets = {"sweep.grid.0.values=[1]"};
+    const auto into_array = problems_of(specimen(), item);
+    REQUIRE(into_array.size() == 1);
+    CHECK(into_array[0].message == "--set sweep.grid.0.values=[1]: unknown path \"sweep.grid.0.values\": an array's "
+                                   "items cannot be set one by one; set the whole array (sweep.grid=[...])");
     // A set value changes the hash.
     LoadOptions angle;
     angle.sets = {"scene.load.angle_deg=30"};

@@ -77,11 +77,16 @@ version_and_plan)
     expect_exit 2 "$stringbed"
     expect_exit 2 "$stringbed" run --jobs 0
     [[ $(wc -l <"$work/stderr") == 1 ]] || fail "a bad option is one line of stderr"
-    expect_in stderr "stringbed: --jobs: expected a positive integer, got '0'"
+    expect_in stderr "stringbed: --jobs: expected a number of threads from 1 to 4096, got '0'"
     expect_exit 2 "$stringbed" run --jobs abc
-    expect_in stderr "stringbed: --jobs: expected a positive integer, got 'abc'"
+    expect_in stderr "stringbed: --jobs: expected a number of threads from 1 to 4096, got 'abc'"
     expect_exit 2 "$stringbed" run --jobs 5000
-    expect_in stderr "stringbed: --jobs: Value 5000 not in range 1 to 4096"
+    expect_in stderr "stringbed: --jobs: expected a number of threads from 1 to 4096, got '5000'"
+    # A leading zero is refused: the option parser would read 012 as octal, 10.
+    expect_exit 2 "$stringbed" run --jobs 012
+    expect_in stderr "stringbed: --jobs: expected a number of threads from 1 to 4096, got '012'"
+    expect_exit 2 "$stringbed" bed --point 012
+    expect_in stderr "stringbed: --point: expected a count (0 or more), got '012'"
     expect_exit 2 "$stringbed" frob
     expect_in stderr 'stringbed: unknown command "frob"; the commands are run, merge, plan, compare, bed, converge'
     # A negative count is refused, not read as the largest unsigned value.

@@ -26,18 +26,34 @@ namespace {
 using namespace stringbed::cli;
 
 /// A count given as digits only (CLI11 would read "-1" into an unsigned as its largest value),
-/// and with `positive`, not zero.
+/// without a leading zero (CLI11 would read "012" as octal, 10), and with `positive`, not zero.
 CLI::Validator count_check(bool positive = false)
 {
     return CLI::Validator(
         [positive](std::string& value) {
-            const bool digits = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
-            const bool zero = value.find_first_not_of('0') == std::string::npos;
+            const bool digits = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos &&
+                                !(value.size() > 1 && value[0] == '0');
+            const bool zero = value == "0";
             return digits && !(positive && zero) ? std::string()
                    : positive                    ? "expected a positive integer, got '" + value + "'"
                                                  : "expected a count (0 or more), got '" + value + "'";
         },
         positive ? "N >= 1" : "N >= 0");
+}
+
+/// A number of threads: digits only, from 1 to 4096 (the help shows the type as "N in 1..4096").
+void thread_count_checks(CLI::Option& option)
+{
+    option.type_name("N in 1..4096")->check(CLI::Validator(
+        [](std::string& value) {
+            // No leading zero: CLI11 would read "012" as octal (count_check).
+            const bool digits = !value.empty() && value[0] != '0' && value.size() <= 4 &&
+                                value.find_first_not_of("0123456789") == std::string::npos;
+            const unsigned long n = digits ? std::stoul(value) : 0;
+            return n >= 1 && n <= 4096 ? std::string()
+                                       : "expected a number of threads from 1 to 4096, got '" + value + "'";
+        },
+        ""));
 }
 
 /// A path given as an empty string would mean the default one: refused instead.
@@ -75,8 +91,7 @@ int main(int argc, char** argv)
     add_config_options(*run_cmd, run.config, true);
     run_cmd->add_option("--out", run.out_dir, "Output directory (default: results/runs/<config name>)")
         ->check(non_empty_check());
-    run_cmd->add_option("--jobs", run.jobs, "Worker threads (default: the CPUs the process may use)")
-        ->check(count_check(true))->check(CLI::Range(1u, 4096u));
+    thread_count_checks(*run_cmd->add_option("--jobs", run.jobs, "Worker threads (default: the CPUs the process may use)"));
     run_cmd->add_flag("--resume", run.resume, "Continue an interrupted run in --out");
     run_cmd->add_flag("--failed-points-ok", run.failed_points_ok,
                       "Exit 0, not 1, when the sweep is complete but some points failed (their rows hold the status)");
@@ -89,8 +104,8 @@ int main(int argc, char** argv)
     PlanArgs plan;
     CLI::App* plan_cmd = app.add_subcommand("plan", "Show the axes, the points and an estimated run time");
     add_config_options(*plan_cmd, plan.config, true);
-    plan_cmd->add_option("--jobs", plan.jobs, "Threads the estimate assumes (default: the CPUs this process may use)")
-        ->check(count_check(true))->check(CLI::Range(1u, 4096u));
+    thread_count_checks(
+        *plan_cmd->add_option("--jobs", plan.jobs, "Threads the estimate assumes (default: the CPUs this process may use)"));
 
     CompareArgs compare;
     CLI::App* compare_cmd = app.add_subcommand("compare", "Compare two result files or directories");

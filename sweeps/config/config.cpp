@@ -61,7 +61,8 @@ std::string apply_set(json& document, const std::string& set, const Schema& sche
         if (item != parts.end() && item != parts.begin()) {
             std::string whole;
             for (auto p = parts.begin(); p != item; ++p) whole += (whole.empty() ? "" : ".") + *p;
-            if (schema.node_at(whole) != nullptr)
+            const json* array = schema.node_at(whole);
+            if (array != nullptr && (array->value("type", json()) == "array" || array->contains("items")))
                 return fail("unknown path \"" + path + "\": an array's items cannot be set one by one; set the whole array (" +
                             whole + "=[...])");
         }
@@ -323,16 +324,17 @@ Config load_config(std::string_view text, std::string_view source, const LoadOpt
             return d.pointer.rfind(prefix, 0) == 0 && (d.pointer.size() == prefix.size() || d.pointer[prefix.size()] == '/');
         });
     };
-    if (document.is_object() && clean("/sweep")) {
-        config.sweep = read_sweep(document, schema, options, problems);
-        // The tables name swept paths: read when the sweep's paths are good and no top-level key
-        // is unknown (a misspelt "sweep"), so that a typo is reported once, and never suggested
-        // as the fix of another key.
-        const bool unknown_top_key = std::any_of(problems.begin(), problems.end(), [](const Diagnostic& d) {
-            return d.pointer.rfind('/') == 0 && d.message.rfind("unknown key", 0) == 0;
-        });
-        if (clean("/sweep") && !unknown_top_key)
-            config.tables = read_tables(document, config.sweep, problems);  // needs only the paths
+    if (document.is_object()) {
+        if (clean("/sweep")) config.sweep = read_sweep(document, schema, options, problems);
+        // A table's rows and columns are checked against the swept paths only when those are
+        // known: the sweep has no problem, and no unknown key was meant for it ("sweeps"). So a
+        // typo is reported once, and never offered as the fix of a table's key.
+        const bool sweep_misspelt = !document.contains("sweep") &&
+                                    std::any_of(problems.begin(), problems.end(), [](const Diagnostic& d) {
+                                        return d.pointer.rfind('/') == 0 &&
+                                               d.message.find("did you mean \"sweep\"") != std::string::npos;
+                                    });
+        config.tables = read_tables(document, config.sweep, problems, clean("/sweep") && !sweep_misspelt);
     }
     if (problems.empty()) {
         // Notes for editors and readers: where the file lies or how it is described must not

@@ -52,12 +52,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string nearest(std::string_view name, const std::vector<std::string>& candidates) {
-    // A name that a candidate extends past a separator ("16x19" of "16x19-100") means that one,
-    // however far it is in edits: the first such candidate, in the order given.
-    for (const auto& c : candidates)
-        if (c.size() > name.size() && !name.empty() && c.compare(0, name.size(), name) == 0 &&
-            std::string_view("-._").find(c[name.size()]) != std::string_view::npos)
-            return c;
+    const auto begins = [name](const std::string& c) {
+        return !name.empty() && c.size() > name.size() && c.compare(0, name.size(), name) == 0;
+    };
     const std::size_t allowed = std::max<std::size_t>(2, name.size() / 3);
     std::string best;
     std::size_t best_distance = allowed + 1;
@@ -68,6 +65,12 @@ std::string nearest(std::string_view name, const std::vector<std::string>& candi
             best = c;
         }
     }
+    // The nearest in edits, when it is the name with something added ("main" of "mains"). Else a
+    // candidate that extends the name past a separator ("16x19" of "16x19-100", where "16x16" is
+    // nearer in edits but another thing): the first such, in the order given.
+    if (!best.empty() && begins(best)) return best;
+    for (const auto& c : candidates)
+        if (begins(c) && std::string_view("-._").find(c[name.size()]) != std::string_view::npos) return c;
     return best;
 }
 

@@ -24,9 +24,10 @@ std::string escape_token(std::string_view token);
 /// Levenshtein distance between two strings.
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
-/// The first candidate that extends `name` past a separator ('-', '.' or '_': "16x19" of
-/// "16x19-100"); else the candidate nearest to `name`, when it is near enough to be a plausible
-/// typo (at most a third of the name's length, and at least 2 edits allowed); empty otherwise.
+/// The candidate nearest to `name` in edits, when it is near enough to be a plausible typo (at
+/// most a third of the name's length, and at least 2 edits allowed), unless it does not begin
+/// with `name` and another candidate extends `name` past a separator ('-', '.' or '_': "16x19"
+/// of "16x19-100", not "16x16"): then the first such; empty when there is none.
 std::string nearest(std::string_view name, const std::vector<std::string>& candidates);
 
 /// " did you mean \"X\"?" for the nearest candidate, or "" when there is none near.

@@ -315,7 +315,8 @@ bool numeric_column(const SweepSpec& sweep, const std::string& column) {
 
 }  // namespace
 
-std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep, std::vector<Diagnostic>& out) {
+std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep, std::vector<Diagnostic>& out,
+                                   bool swept_known) {
     std::vector<TableSpec> tables;
     if (!document.contains("tables")) return tables;
     const auto swept = swept_paths(sweep);
@@ -323,6 +324,7 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
     for (const auto& p : swept) listed += (listed.empty() ? "" : ", ") + p;
     if (listed.empty()) listed = "none: the config has no sweep";
     const auto check_swept = [&](const std::string& path, const std::string& pointer) {
+        if (!swept_known) return;
         // A value the schema refused already (not a dotted path) is reported once.
         if (std::any_of(out.begin(), out.end(), [&](const Diagnostic& d) { return d.pointer == pointer; })) return;
         for (const auto& p : swept)
@@ -361,7 +363,9 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
             if (folded == own)
                 out.push_back({where + "/name", 0, 0, "\"" + spec.name + "\" is taken by the file " + std::string(own) +
                                                           ".csv that a run writes itself"});
-        if (std::find(columns.begin(), columns.end(), spec.value) == columns.end()) {
+        if (!swept_known && spec.value.rfind("scene.", 0) == 0) {
+            // A parameter's column: whether the sweep has it is not known yet.
+        } else if (std::find(columns.begin(), columns.end(), spec.value) == columns.end()) {
             out.push_back({where + "/value", 0, 0, "\"" + spec.value + "\" is not a column of points.csv" +
                                                        suggestion(spec.value, columns)});
         } else if (spec.reduce != "count" && !numeric_column(sweep, spec.value)) {

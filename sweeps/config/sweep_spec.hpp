@@ -26,8 +26,10 @@ SweepSpec read_sweep(nlohmann::json& document, const Schema& schema, const LoadO
 /// in the alphabetical order the document keeps), then zip paths, then grid paths.
 std::vector<std::string> swept_paths(const SweepSpec& sweep);
 
-/// Reads document["tables"]: names unique, rows and columns among the swept paths.
+/// Reads document["tables"]: names unique, values columns of points.csv, rows and columns among
+/// the swept paths. Without `swept_known` (the sweep has problems of its own) the checks that
+/// need the swept paths are left out: rows, columns, and a value that names a parameter.
 std::vector<TableSpec> read_tables(const nlohmann::json& document, const SweepSpec& sweep,
-                                   std::vector<Diagnostic>& out);
+                                   std::vector<Diagnostic>& out, bool swept_known = true);
 
 }  // namespace stringbed::sweeps

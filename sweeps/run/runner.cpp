@@ -331,15 +331,16 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     // holds a finished run that is not sharded, whose folder merge refuses (only after every
     // shard's work). An interrupted one cannot be told from an interrupted merge: merge judges it.
     if (options.shard && fs::exists(options.out_dir / manifest_name)) {
-        bool unsharded = true;  // a manifest that cannot be read is not a merge's either
+        std::string unmergeable;  // why merge would refuse --out, or empty
         try {
             const Manifest top = read_manifest(options.out_dir / manifest_name);
-            unsharded = top.merged_shards == 0 && !top.shard;
-        } catch (const std::runtime_error&) {
+            if (top.merged_shards == 0)
+                unmergeable = top.shard ? " is a shard's folder" : " holds an unsharded run's results";
+        } catch (const std::runtime_error& e) {
+            unmergeable = " holds a manifest.json merge cannot read (" + std::string(e.what()) + ")";
         }
-        if (unsharded)
-            throw OutputExists(options.out_dir.string() +
-                               " holds an unsharded run's results; write the shards to a folder of their own");
+        if (!unmergeable.empty())
+            throw OutputExists(options.out_dir.string() + unmergeable + "; write the shards to a folder of their own");
     }
 
     // What the directory already holds decides whether we may write there.

@@ -105,6 +105,9 @@ TEST_CASE("bed keys: each shape takes its own, with the nearest name for a typo"
     // A pattern without its head size means the preset of that pattern, not the nearest pattern
     // in edits ("16x16" is one edit from "16x19"): the first preset it begins, in the schema's order.
     CHECK(contains(one(R"("shape": "preset", "preset": "16x19")", "/scene/bed/preset"), "did you mean \"16x19-100\"?"));
+    // But a key one letter short is that key, not a longer one it also begins.
+    CHECK(contains(one(R"("shape": "rectangle", "main": 16, "crosses": 16, "main_spacing_mm": 12,
+                          "cross_spacing_mm": 12)", "/scene/bed/main"), "did you mean \"mains\"?"));
     // A preset takes nothing else; a rectangle's margin is not an ellipse's key; exponent is the superellipse's.
     CHECK(contains(one(R"("shape": "preset", "preset": "16x19-100", "mains": 16)", "/scene/bed/mains"), "unknown key \"mains\""));
     CHECK(contains(one(R"("shape": "ellipse", "length_mm": 300, "width_mm": 240, "mains": 3, "main_spacing_mm": 10,

@@ -58,6 +58,11 @@ TEST_CASE("--set: an unknown path suggests the nearest, a bad value is checked l
     REQUIRE(into_array.size() == 1);
     CHECK(into_array[0].message == "--set sweep.grid.0.values=[1]: unknown path \"sweep.grid.0.values\": an array's "
                                    "items cannot be set one by one; set the whole array (sweep.grid=[...])");
+    // A number after an object is no array item: the nearest path, as for any unknown one.
+    item.sets = {"scene.bed.16=1"};
+    const auto into_object = problems_of(specimen(), item);
+    REQUIRE(into_object.size() == 1);
+    CHECK_FALSE(contains(into_object[0].message, "array"));
     // A set value changes the hash.
     LoadOptions angle;
     angle.sets = {"scene.load.angle_deg=30"};
@@ -318,6 +323,18 @@ TEST_CASE("a typo in the sweep or a misspelt sweep key is reported once, not aga
            "tables": [{"name": "k", "value": "stiffness_N_per_mm", "rows": "mains tension"}],)"));
     REQUIRE(not_a_path.size() == 1);
     CHECK(not_a_path[0].pointer == "/tables/0/rows");
+    // An unknown key meant for something else, or a sweep value out of bounds, hides nothing: the
+    // table's typo is reported beside it (here with the swept paths known, and not).
+    const std::string bad_table = R"("tables": [{"name": "k", "value": "stiffness_N_per_mm", "rows": "scene.mains.tension"}],)";
+    const auto beside_comment = problems_of(specimen(
+        R"("comment": "x", "sweep": {"grid": [{"path": "scene.mains.tension_N", "values": [180, 200]}]},)" + bad_table));
+    CHECK(beside_comment.size() == 2);
+    CHECK(contains(problem_at(beside_comment, "/tables/0/rows").message, "is not a swept parameter"));
+    const auto beside_value = problems_of(specimen(
+        R"("sweep": {"grid": [{"path": "scene.mains.tension_N", "values": [-180, 200]}]},
+           "tables": [{"name": "points", "value": "stiffness_N_per_mm", "rows": "scene.mains.tension_N"}],)"));
+    CHECK(beside_value.size() == 2);
+    CHECK(contains(problem_at(beside_value, "/tables/0/name").message, "taken by the file points.csv"));
 }
 
 TEST_CASE("every shipped config loads, with no problem, and names a results folder of its own") {

@@ -344,6 +344,21 @@ TEST_CASE("a shard is refused at once in a folder that holds a finished unsharde
               dir.path().string() + " holds an unsharded run's results; write the shards to a folder of their own");
     }
     CHECK_FALSE(fs::exists(dir / "shard-0-of-2"));
+    // With --resume, as a Slurm array task runs, and into a shard's own folder: refused too.
+    RunOptions resumed;
+    resumed.out_dir = dir.path();
+    resumed.resume = true;
+    resumed.shard = Shard{1, 2};
+    CHECK_THROWS_AS(run_sweep(config, resumed), OutputExists);
+    ScratchDir shards;
+    run_shard(config, shards.path(), 0, 2);
+    try {
+        run_shard(config, shards / "shard-0-of-2", 1, 2);
+        FAIL("the shard ran inside a shard's folder");
+    } catch (const OutputExists& e) {
+        CHECK(std::string(e.what()) == (shards / "shard-0-of-2").string() +
+                                           " is a shard's folder; write the shards to a folder of their own");
+    }
 
     // A folder that holds a merge of the shards takes them again (a task run a second time).
     ScratchDir merged;

@@ -133,12 +133,6 @@ int write_tables_or_report(const sweeps::Config& config, const std::filesystem::
 
 int run_command(const RunArgs& args)
 {
-    // Checking the config's points takes no more threads than the run is given.
-    const std::optional<sweeps::Config> config = load_config_or_report(args.config, args.jobs);
-    if (!config) {
-        return exit_usage;
-    }
-
     sweeps::RunOptions options;
     try {
         if (args.shard == "slurm") {
@@ -149,6 +143,11 @@ int run_command(const RunArgs& args)
     } catch (const std::invalid_argument& error) {
         // A value of K/N that is not one is a bad option, reported as the parser reports one.
         report_error(std::string(error.what()) + (args.shard == "slurm" ? "" : " (stringbed --help)"));
+        return exit_usage;
+    }
+    // Checking the config's points takes no more threads than the run is given.
+    const std::optional<sweeps::Config> config = load_config_or_report(args.config, args.jobs);
+    if (!config) {
         return exit_usage;
     }
     options.out_dir = args.out_dir.empty() ? std::filesystem::path("results/runs") / config->name

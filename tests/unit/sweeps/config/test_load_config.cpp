@@ -1,6 +1,7 @@
 // load_config end to end: --set, the sweep block's checks, tables, the default config.
 #include "config_test_support.hpp"
 #include "sweeps/config/expand.hpp"
+#include "sweeps/io/row.hpp"
 
 #include <filesystem>
 #include <map>
@@ -342,7 +343,8 @@ TEST_CASE("every shipped config loads, with no problem, and names a results fold
     std::size_t loaded = 0;
     // A config's name is its default results folder (results/runs/NAME): two configs of one name
     // would refuse each other's finished runs there.
-    std::map<std::string, std::string> names{{load_config(default_config_text(), "<embedded default>").name,
+    // Compared as a file system that ignores case sees them (folded_stem).
+    std::map<std::string, std::string> names{{folded_stem(load_config(default_config_text(), "<embedded default>").name),
                                               "<embedded default>"}};
     for (const auto& entry : fs::recursive_directory_iterator(STRINGBED_SOURCE_DIR "/configs")) {
         if (entry.path().extension() != ".json" || entry.path().parent_path().filename() == "schema") continue;
@@ -352,7 +354,7 @@ TEST_CASE("every shipped config loads, with no problem, and names a results fold
         INFO(entry.path().string());
         try {
             const Config c = load_config(text.str(), entry.path().string());
-            const auto [it, fresh] = names.emplace(c.name, entry.path().string());
+            const auto [it, fresh] = names.emplace(folded_stem(c.name), entry.path().string());
             if (!fresh) FAIL("the name \"" << c.name << "\" is also " << it->second << "'s");
             ++loaded;
         } catch (const ConfigError& e) {

@@ -329,11 +329,16 @@ Config load_config(std::string_view text, std::string_view source, const LoadOpt
         // A table's rows and columns are checked against the swept paths only when those are
         // known: the sweep has no problem, and no unknown key was meant for it ("sweeps"). So a
         // typo is reported once, and never offered as the fix of a table's key.
-        const bool sweep_misspelt = !document.contains("sweep") &&
-                                    std::any_of(problems.begin(), problems.end(), [](const Diagnostic& d) {
-                                        return d.pointer.rfind('/') == 0 &&
-                                               d.message.find("did you mean \"sweep\"") != std::string::npos;
-                                    });
+        // An unknown top-level key that the schema answers with "did you mean sweep" (the nearest
+        // of its root's keys).
+        bool sweep_misspelt = false;
+        if (!document.contains("sweep")) {
+            const json& properties = schema.root().at("properties");
+            std::vector<std::string> known;
+            for (const auto& [key, _] : properties.items()) known.push_back(key);
+            for (const auto& [key, _] : document.items())
+                if (!properties.contains(key) && nearest(key, known) == "sweep") sweep_misspelt = true;
+        }
         config.tables = read_tables(document, config.sweep, problems, clean("/sweep") && !sweep_misspelt);
     }
     if (problems.empty()) {

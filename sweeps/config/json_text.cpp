@@ -12,19 +12,17 @@ namespace stringbed::sweeps {
 
 namespace {
 
-/// The offset of the '"' that closes the JSON string opening at `open`, or text.size().
-std::size_t string_end(std::string_view text, std::size_t open) {
-    for (std::size_t k = open + 1; k < text.size(); ++k) {
-        if (text[k] == '\\') ++k;
-        else if (text[k] == '"') return k;
-    }
-    return text.size();
+/// The offset just past the JSON string that opens at p (a '"'), escapes skipped.
+std::size_t skip_string(std::string_view text, std::size_t p) {
+    for (++p; p < text.size() && text[p] != '"'; ++p)
+        if (text[p] == '\\') ++p;
+    return p + 1;
 }
 
 /// The first occurrence of `literal` in `text` that is not inside a JSON string.
 std::size_t find_outside_strings(std::string_view text, std::string_view literal) {
     for (std::size_t k = 0; k < text.size(); ++k) {
-        if (text[k] == '"') k = string_end(text, k);
+        if (text[k] == '"') k = skip_string(text, k) - 1;
         else if (text.compare(k, literal.size(), literal) == 0) return k;
     }
     return std::string_view::npos;
@@ -38,7 +36,7 @@ std::vector<std::string_view> underflowing_numbers(std::string_view text) {
     for (std::size_t k = 0; k < text.size(); ++k) {
         const char ch = text[k];
         if (ch == '"') {
-            k = string_end(text, k);
+            k = skip_string(text, k) - 1;
             continue;
         }
         if (ch != '-' && (ch < '0' || ch > '9')) continue;
@@ -162,11 +160,7 @@ public:
     }
 
     /// The offset just past the string starting at p (a '"').
-    std::size_t skip_string(std::size_t p) const {
-        for (++p; p < m_text.size() && m_text[p] != '"'; ++p)
-            if (m_text[p] == '\\') ++p;
-        return p + 1;
-    }
+    std::size_t skip_string(std::size_t p) const { return sweeps::skip_string(m_text, p); }
 
     /// The offset just past the value starting at p.
     std::size_t skip_value(std::size_t p) const {

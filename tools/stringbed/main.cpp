@@ -25,31 +25,33 @@ namespace {
 
 using namespace stringbed::cli;
 
-/// A count given as digits only (CLI11 would read "-1" into an unsigned as its largest value),
-/// without a leading zero (CLI11 would read "012" as octal, 10), and with `positive`, not zero.
+/// Whether `value` is a count as the options take one: digits only (CLI11 would read "-1" into an
+/// unsigned as its largest value), without a leading zero (CLI11 would read "012" as octal, 10).
+bool is_count(const std::string& value)
+{
+    return !value.empty() && value.find_first_not_of("0123456789") == std::string::npos &&
+           !(value.size() > 1 && value[0] == '0');
+}
+
+/// A count (is_count), and with `positive`, not zero.
 CLI::Validator count_check(bool positive = false)
 {
     return CLI::Validator(
         [positive](std::string& value) {
-            const bool digits = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos &&
-                                !(value.size() > 1 && value[0] == '0');
-            const bool zero = value == "0";
-            return digits && !(positive && zero) ? std::string()
+            return is_count(value) && !(positive && value == "0") ? std::string()
                    : positive                    ? "expected a positive integer, got '" + value + "'"
                                                  : "expected a count (0 or more), got '" + value + "'";
         },
         positive ? "N >= 1" : "N >= 0");
 }
 
-/// A number of threads: digits only, from 1 to 4096 (the help shows the type as "N in 1..4096").
+/// A number of threads: a count (is_count) from 1 to 4096 (the help shows the type as
+/// "N in 1..4096").
 void thread_count_checks(CLI::Option& option)
 {
     option.type_name("N in 1..4096")->check(CLI::Validator(
         [](std::string& value) {
-            // No leading zero: CLI11 would read "012" as octal (count_check).
-            const bool digits = !value.empty() && value[0] != '0' && value.size() <= 4 &&
-                                value.find_first_not_of("0123456789") == std::string::npos;
-            const unsigned long n = digits ? std::stoul(value) : 0;
+            const unsigned long n = is_count(value) && value.size() <= 4 ? std::stoul(value) : 0;
             return n >= 1 && n <= 4096 ? std::string()
                                        : "expected a number of threads from 1 to 4096, got '" + value + "'";
         },

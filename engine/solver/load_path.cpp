@@ -490,12 +490,20 @@ LoadPathState LoadPath::run_adaptive(Result& result) {
     // factorized: [g' along piece k]_load = -w^T K_z'(rate_k) g = -p . rate_k (K_z symmetric), so
     // one solve gives the load node's g' along every piece, to first order in how far the path
     // moves from here, with no factorization per event.
+    // Under a point load F_z = f e_load, so w = g / f needs no solve of its own.
     Vector unit_load = Vector::Zero(m_load.fz.size());
     unit_load[m_load_node] = 1.0;
+    const double f_load = m_load.fz[m_load_node];
+    const bool point_load = f_load != 0.0 && m_load.fz.cwiseAbs().sum() == std::abs(f_load);
     auto keep_jump_weights = [&](size_t piece, Sample& at) {
-        ++result.solves;
-        at.jump_weights = m_assembler.z_rate_gradient(on_piece(pieces[piece], at.lambda),
-                                                      m_cholesky.solve(unit_load), at.g);
+        Vector w;
+        if (point_load) {
+            w = at.g / f_load;
+        } else {
+            ++result.solves;
+            w = m_cholesky.solve(unit_load);
+        }
+        at.jump_weights = m_assembler.z_rate_gradient(on_piece(pieces[piece], at.lambda), w, at.g);
     };
     auto along = [&](const InPlaneState& weights, size_t piece) {
         const Piece& p = pieces[piece];

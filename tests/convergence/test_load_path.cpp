@@ -127,10 +127,14 @@ TEST_CASE("the adaptive error estimate bounds the true error where one interval 
         double main_spacing_mm, cross_spacing_mm, margin_x_mm, margin_y_mm;
         double main_tension_N, cross_tension_N, main_diameter_mm, cross_diameter_mm;
         Crossing at;
+        double patch_radius_mm = 0.0;
     };
+    // The patch spreads the load over 13 crossings, so the jump weights w = K_z^-1 e_load take a
+    // solve of their own; under a point load they are g / f.
     const Case cases[] = {{"16x16 specimen at (3, 8)", 16, 16, 12.0, 12.0, 12.0, 12.0, 200.0, 200.0, 1.3, 1.3, {3, 8}},
                           {"16x16 specimen at (8, 8)", 16, 16, 12.0, 12.0, 12.0, 12.0, 200.0, 200.0, 1.3, 1.3, {8, 8}},
-                          {"7x9, all unequal, at (3, 6)", 7, 9, 11.0, 13.0, 9.0, 15.0, 260.0, 190.0, 1.25, 1.35, {3, 6}}};
+                          {"7x9, all unequal, at (3, 6)", 7, 9, 11.0, 13.0, 9.0, 15.0, 260.0, 190.0, 1.25, 1.35, {3, 6}},
+                          {"16x16, 25 mm patch at (8, 8)", 16, 16, 12.0, 12.0, 12.0, 12.0, 200.0, 200.0, 1.3, 1.3, {8, 8}, 25.0}};
     std::printf("adaptive method, few slip events, 10 to 40 degrees, mu 0.3 to 1, tolerance 1e-2 to 5e-5\n");
     std::printf("%28s %7s %28s\n", "scene", "points", "least estimate / true error");
     int checked = 0;
@@ -148,7 +152,7 @@ TEST_CASE("the adaptive error estimate bounds the true error where one interval 
                 s.mains = {c.main_tension_N, c.main_diameter_mm};
                 s.crosses = {c.cross_tension_N, c.cross_diameter_mm};
                 s.friction.mu = mu;
-                s.load = {100.0, angle, c.at, 0.0};
+                s.load = {100.0, angle, c.at, c.patch_radius_mm};
                 s.solver.method = Method::adaptive;
                 s.solver.tolerance = 1e-12;
                 const Result ref = simulate(s);
@@ -167,9 +171,12 @@ TEST_CASE("the adaptive error estimate bounds the true error where one interval 
             }
         }
         std::printf("%28s %7d %28.3g\n", c.name, points, least);
+        // A bound, but not a loose one: at its tightest within a few times the true error. Jump
+        // weights w taken as g / f under the patch (right only under a point load) gave 25.6.
+        CHECK(least < 10.0);
         checked += points;
     }
-    CHECK(checked >= 120);
+    CHECK(checked >= 160);
 }
 
 TEST_CASE("the adaptive error estimate bounds the true error where a split at one event leaves a long smooth half") {

@@ -13,6 +13,7 @@
 #include <regex>
 #include <set>
 #include <thread>
+#include <utility>
 
 #include <tbb/info.h>
 
@@ -341,6 +342,7 @@ Config load_config(std::string_view text, std::string_view source, const LoadOpt
         }
         config.tables = read_tables(document, config.sweep, problems, clean("/sweep") && !sweep_misspelt);
     }
+    const bool document_problems = !problems.empty();
     if (problems.empty()) {
         // Notes for editors and readers: where the file lies or how it is described must not
         // change the config's identity.
@@ -370,6 +372,13 @@ Config load_config(std::string_view text, std::string_view source, const LoadOpt
                 d.column = at.column;
             }
         }
+        // The document's problems in the order of the text, those of --set arguments (which have
+        // no place in it) first. The points' problems keep theirs: first found first, and the
+        // line that counts the rest last.
+        if (document_problems)
+            std::stable_sort(problems.begin(), problems.end(), [](const Diagnostic& a, const Diagnostic& b) {
+                return std::pair(a.line, a.column) < std::pair(b.line, b.column);
+            });
         throw ConfigError(name, std::move(problems));
     }
     config.hash = fnv1a_hex(config.document.dump());

@@ -110,6 +110,32 @@ TEST_CASE("sweep axes: unknown paths, out-of-bounds values, bad ranges, all at o
     CHECK(problems.size() == 8);
 }
 
+TEST_CASE("a config's problems come in the order of its text, --set arguments first") {
+    // The schema checks a bed's keys before its required ones and the load before the strings;
+    // a reader goes down the file.
+    const std::string text = R"({
+  "name": "t",
+  "scene": {
+    "bed": {"shape": "rectangle", "mains": 16, "crosses": -3},
+    "mains": {"tension_N": "high"},
+    "load": {"force_N": 100, "angle_deg": 200}
+  }
+})";
+    LoadOptions o;
+    o.sets = {"novalue"};
+    const auto problems = problems_of(text, o);
+    std::vector<std::string> order;
+    for (const auto& d : problems) order.push_back(std::to_string(d.line) + ":" + std::to_string(d.column) + " " + d.pointer);
+    const std::vector<std::string> expected = {"0:0 ",
+                                               "4:12 /scene/bed/main_spacing_mm",
+                                               "4:12 /scene/bed/cross_spacing_mm",
+                                               "4:59 /scene/bed/crosses",
+                                               "5:28 /scene/mains/tension_N",
+                                               "6:13 /scene/load/at",
+                                               "6:43 /scene/load/angle_deg"};
+    CHECK(order == expected);
+}
+
 TEST_CASE("an axis needs exactly one of values, from/to/step, from/to/count") {
     const auto problems = problems_of(specimen(R"("sweep": {"grid": [
       {"path": "scene.load.force_N"},

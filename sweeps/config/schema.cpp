@@ -18,7 +18,7 @@ const std::set<std::string, std::less<>>& known_keywords() {
     static const std::set<std::string, std::less<>> keywords = {
         "$schema", "$id", "$defs", "$ref", "title", "description", "default",
         "type", "enum", "const", "minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum",
-        "minLength", "maxLength", "pattern", "items", "minItems", "maxItems", "properties", "required",
+        "minLength", "maxLength", "pattern", "patternErrorMessage", "items", "minItems", "maxItems", "properties", "required",
         "additionalProperties", "oneOf", "anyOf", "allOf", "not", "if", "then", "else"};
     return keywords;
 }
@@ -300,8 +300,14 @@ void Schema::check_node(json& value, const json& node, const std::string& pointe
         // std::regex recurses per character: a pattern only ever sees strings of bounded length.
         if (auto p = node.find("pattern"); p != node.end() && !too_long) {
             const std::regex pattern(p->get<std::string>(), std::regex::ECMAScript);
-            if (!std::regex_search(s, pattern))
-                fail("must match the pattern " + p->get<std::string>() + ", got " + describe_value(value), pointer);
+            // "patternErrorMessage" (the message editors such as VS Code show) says in words what
+            // the pattern asks for.
+            if (!std::regex_search(s, pattern)) {
+                const auto says = node.find("patternErrorMessage");
+                fail((says != node.end() ? says->get<std::string>() : "must match the pattern " + p->get<std::string>()) +
+                         ", got " + describe_value(value),
+                     pointer);
+            }
         }
     }
     if (value.is_array()) {

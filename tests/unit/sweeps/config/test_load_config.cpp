@@ -294,7 +294,8 @@ TEST_CASE("tables: rows and columns must be swept, names unique") {
     CHECK(contains(problem_at(problems, "/tables/0/rows").message, "is not a swept parameter; did you mean \"scene.mains.tension_N\"?"));
     CHECK(problem_at(problems, "/tables/1/name").message == "table \"k\" is also declared at /tables/0");
     CHECK(problem_at(problems, "/tables/1/columns").message == "rows and columns are the same parameter");
-    CHECK(contains(problem_at(problems, "/tables/2/name").message, "must match the pattern"));
+    CHECK(problem_at(problems, "/tables/2/name").message ==
+          "must be letters, digits, '_', '.' and '-', starting with a letter or digit, got \"bad/name\"");
     CHECK(contains(problem_at(problems, "/tables/2/reduce").message, "\"mean\", \"min\", \"max\", \"sum\", \"count\""));
     // Where a file system ignores case, "Points" is points.csv and "K" is k.csv.
     const auto folded = problems_of(specimen(sweep + R"("tables": [
@@ -405,5 +406,5 @@ TEST_CASE("a very long string where a pattern applies is refused by length, not 
     CHECK(problem_at(problems, "/sweep/grid/0/path").message == "must have at most 200 characters, got 1000006");
     std::string escaping = specimen();
     escaping.replace(escaping.find("\"t\""), 3, "\"../t\"");
-    CHECK(contains(problem_at(problems_of(escaping), "/name").message, "must match the pattern"));
+    CHECK(contains(problem_at(problems_of(escaping), "/name").message, "starting with a letter or digit, got \"../t\""));
 }

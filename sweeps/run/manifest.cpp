@@ -20,6 +20,11 @@
 
 namespace stringbed::sweeps {
 
+std::optional<std::string> unmergeable(const Manifest& manifest) {
+    if (manifest.merged_shards > 0) return std::nullopt;
+    return manifest.shard ? "is a shard's folder" : "holds an unsharded run's results";
+}
+
 std::string manifest_text(const Manifest& m)
 {
     nlohmann::ordered_json j;

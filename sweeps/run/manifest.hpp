@@ -33,6 +33,11 @@ struct Manifest {
     std::map<std::string, std::size_t> plans;  ///< rows per Result::plan ("" for failed scenes)
 };
 
+/// Why `merge` cannot write the shards' merge into the folder that holds this manifest ("is a
+/// shard's folder", "holds an unsharded run's results"), or nothing: it holds a merge, which a
+/// new merge replaces.
+[[nodiscard]] std::optional<std::string> unmergeable(const Manifest& manifest);
+
 /// The manifest as JSON text (two-space indent, trailing newline).
 [[nodiscard]] std::string manifest_text(const Manifest& manifest);
 

@@ -295,9 +295,8 @@ MergeSummary merge_shards(const fs::path& dir)
         } catch (const std::runtime_error& e) {
             throw MergeError(e.what());
         }
-        if (existing.merged_shards == 0) {
-            throw MergeError(dir.string() + ": holds an unsharded run's results; merge shards in a folder of their own");
-        }
+        if (const auto refused = unmergeable(existing))
+            throw MergeError(dir.string() + ": " + *refused + "; merge shards in a folder of their own");
         // What the earlier merge wrote; the tables come after it, from its config.
         earlier = {"field.csv", "curve.csv", "summary.csv"};
         if (const auto tables = existing.config.find("tables");

@@ -331,16 +331,14 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     // holds a finished run that is not sharded, whose folder merge refuses (only after every
     // shard's work). An interrupted one cannot be told from an interrupted merge: merge judges it.
     if (options.shard && fs::exists(options.out_dir / manifest_name)) {
-        std::string unmergeable;  // why merge would refuse --out, or empty
+        std::optional<std::string> refused;  // why merge would refuse --out
         try {
-            const Manifest top = read_manifest(options.out_dir / manifest_name);
-            if (top.merged_shards == 0)
-                unmergeable = top.shard ? " is a shard's folder" : " holds an unsharded run's results";
+            refused = unmergeable(read_manifest(options.out_dir / manifest_name));
         } catch (const std::runtime_error& e) {
-            unmergeable = " holds a manifest.json merge cannot read (" + std::string(e.what()) + ")";
+            refused = "holds a manifest.json merge cannot read (" + std::string(e.what()) + ")";
         }
-        if (!unmergeable.empty())
-            throw OutputExists(options.out_dir.string() + unmergeable + "; write the shards to a folder of their own");
+        if (refused)
+            throw OutputExists(options.out_dir.string() + " " + *refused + "; write the shards to a folder of their own");
     }
 
     // What the directory already holds decides whether we may write there.

@@ -38,6 +38,16 @@ std::string check_scene(const Scene& scene) {
         if (n.positive && !(n.value > 0.0)) return must(n.field, "> 0", n.value);
         if (!n.positive && !(n.value >= 0.0)) return must(n.field, ">= 0", n.value);
     }
+    // Eq. (9) with Figure 5's elastic-plastic law: past slip_mm the tangent f_max / post_slip_mm
+    // is the softer one. A stiffer one (post_slip_mm < slip_mm) is no friction law this model
+    // describes, and the adaptive method's error estimate does not hold for it (docs/model.md).
+    if (scene.friction.post_slip_mm < scene.friction.slip_mm) {
+        std::ostringstream s;
+        s << "friction.post_slip_mm: must be >= slip_mm (" << scene.friction.slip_mm
+          << "): beyond the slip the friction tangent f_max/post_slip_mm is the softer one, Eq. (9); got "
+          << scene.friction.post_slip_mm;
+        return s.str();
+    }
     if (!(std::abs(scene.load.angle_deg) < 90.0))
         return must("load.angle_deg", "between -90 and 90 (exclusive)", scene.load.angle_deg);
     if (scene.solver.increments < 1) return must("solver.increments", ">= 1", scene.solver.increments);

@@ -11,6 +11,10 @@ namespace stringbed {
 namespace {
 /// Both systems are non-singular M-matrices (docs/model.md), so their inverses are non-negative
 /// and ||A^-1||_1 = ||A^-T 1||_inf exactly: one solve gives cond_1(A) = ||A||_1 ||A^-1||_1.
+/// `solve_ones(c)` is A^-T (c 1); c = min(1, ||A||_1) keeps the solve's values from overflowing
+/// where ||A^-1||_1 alone would (strings of 1e-300 N: about 1e301, for a condition near 170).
+template <typename SolveOnes>
+double condition_1(const SparseMatrix& a, SolveOnes&& solve_ones);
 double norm1(const SparseMatrix& a) {
     double worst = 0.0;
     for (int col = 0; col < a.outerSize(); ++col) {
@@ -19,6 +23,12 @@ double norm1(const SparseMatrix& a) {
         worst = std::max(worst, sum);
     }
     return worst;
+}
+template <typename SolveOnes>
+double condition_1(const SparseMatrix& a, SolveOnes&& solve_ones) {
+    const double norm = norm1(a);
+    const double c = std::min(1.0, norm);
+    return solve_ones(c).cwiseAbs().maxCoeff() * (norm / c);
 }
 /// Keeps in `slot` the largest value noted, `slot` starting as NaN (none noted yet).
 void keep_largest(double& slot, double value) { slot = std::isnan(slot) ? value : std::max(slot, value); }
@@ -79,10 +89,13 @@ bool LoadPath::factorize_in_plane(const InPlaneState& state, bool x, Result& res
 }
 
 namespace {
+/// Relative residual ||k du - rhs|| / ||rhs||, with norms that neither underflow nor overflow
+/// (blueNorm): the plain norm squares its entries, and a load of 1e-200 N or 1e160 N made it 0
+/// or infinite and the check say nothing.
 void note_residual(const SparseMatrix& k, const Vector& du, const Vector& rhs, Result& result) {
-    const double norm = rhs.norm();
+    const double norm = rhs.blueNorm();
     if (norm == 0.0) return;
-    keep_largest(result.residual, (k * du - rhs).norm() / norm);
+    keep_largest(result.residual, (k * du - rhs).blueNorm() / norm);
 }
 }  // namespace
 
@@ -103,12 +116,12 @@ Vector LoadPath::solve_in_plane(const Vector& rhs, Result& result, bool check_re
 
 double LoadPath::in_plane_condition(Result& result) const {
     ++result.solves;
-    return norm1(m_kxy) * m_lu.solve_transpose(Vector::Ones(m_kxy.rows())).cwiseAbs().maxCoeff();
+    return condition_1(m_kxy, [&](double c) { return m_lu.solve_transpose(Vector::Constant(m_kxy.rows(), c)); });
 }
 
 void LoadPath::keep_z_condition(Result& result) {
     ++result.solves;
-    m_z_condition = norm1(m_kz) * m_cholesky.solve(Vector::Ones(m_kz.rows())).cwiseAbs().maxCoeff();
+    m_z_condition = condition_1(m_kz, [&](double c) { return m_cholesky.solve(Vector::Constant(m_kz.rows(), c)); });
 }
 
 void LoadPath::estimate_condition(Result& result) {
@@ -342,7 +355,7 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
         have_base = updatable;
         return true;
     };
-    const double fx_norm = m_load.fx.norm();
+    const double fx_norm = m_load.fx.blueNorm();
     std::vector<double> to_x(static_cast<size_t>(n)), to_y(static_cast<size_t>(n));
     // Every event flips at least one crossing; a path that flips more often than this chatters.
     const int max_events = 4 * static_cast<int>(n) + 16;
@@ -368,12 +381,12 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
             piece.rate_x = updates.rate();
             // The residual with the current K_x: from the base and the updates (the base when
             // there are none, as after a fresh factorization, which is then the current K_x).
-            double residual = (updates.multiply(m_kxy, piece.rate_x) - m_load.fx).norm();
+            double residual = (updates.multiply(m_kxy, piece.rate_x) - m_load.fx).blueNorm();
             if (updates.size() > 0 && !(residual <= 1e-10 * fx_norm)) {
                 // The update lost accuracy (a badly conditioned base): factorize afresh.
                 if (!refactorize_x()) return false;
                 piece.rate_x = updates.rate();
-                residual = (m_kxy * piece.rate_x - m_load.fx).norm();
+                residual = (m_kxy * piece.rate_x - m_load.fx).blueNorm();
             }
             if (fx_norm > 0.0) keep_largest(result.residual, residual / fx_norm);
         }

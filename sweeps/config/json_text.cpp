@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <limits>
 #include <set>
 #include <string>
 
@@ -28,11 +30,17 @@ std::size_t find_outside_strings(std::string_view text, std::string_view literal
     return std::string_view::npos;
 }
 
-/// The number literals of well-formed JSON text that are not zero but round to 0 as a double
-/// (below half the smallest one, 4.9e-324, in magnitude): the parser reads them as 0 without a
-/// word.
-std::vector<std::string_view> underflowing_numbers(std::string_view text) {
-    std::vector<std::string_view> found;
+/// A number literal too small for a double to hold as written.
+struct TinyNumber {
+    std::string_view literal;
+    bool zero;  ///< rounds to 0 (below half the smallest double, 4.9e-324); else subnormal
+};
+
+/// The number literals of well-formed JSON text that are not zero but below the smallest normal
+/// double, 2.2e-308, in magnitude: the parser reads them as 0, or as a subnormal double that
+/// keeps fewer digits the smaller it is (1e-320 keeps about 3), without a word.
+std::vector<TinyNumber> underflowing_numbers(std::string_view text) {
+    std::vector<TinyNumber> found;
     for (std::size_t k = 0; k < text.size(); ++k) {
         const char ch = text[k];
         if (ch == '"') {
@@ -51,7 +59,9 @@ std::vector<std::string_view> underflowing_numbers(std::string_view text) {
         }
         double value = 0.0;
         const auto result = std::from_chars(text.data() + k, text.data() + end, value);
-        if (nonzero && result.ec == std::errc::result_out_of_range) found.push_back(text.substr(k, end - k));
+        const bool zero = result.ec == std::errc::result_out_of_range || value == 0.0;
+        if (nonzero && (zero || std::abs(value) < std::numeric_limits<double>::min()))
+            found.push_back({text.substr(k, end - k), zero});
         k = end - 1;
     }
     return found;
@@ -351,12 +361,14 @@ std::optional<nlohmann::json> parse_json_text(std::string_view text, std::vector
             out.push_back(std::move(d));
             return std::nullopt;
         }
-        const std::vector<std::string_view> tiny = underflowing_numbers(text);
+        const std::vector<TinyNumber> tiny = underflowing_numbers(text);
         constexpr std::size_t listed = 10;  // the rest are counted
         for (std::size_t k = 0; k < std::min(tiny.size(), listed); ++k)
-            out.push_back(at(text, static_cast<std::size_t>(tiny[k].data() - text.data()),
-                             "number " + std::string(tiny[k]) +
-                                 " is too small for a double and would read as 0 (the smallest is 4.9e-324)"));
+            out.push_back(at(text, static_cast<std::size_t>(tiny[k].literal.data() - text.data()),
+                             "number " + std::string(tiny[k].literal) +
+                                 (tiny[k].zero ? " is too small for a double and would read as 0 (the smallest is 4.9e-324)"
+                                               : " is too small for a double to hold in full precision (the smallest "
+                                                 "that it holds so is 2.2e-308)")));
         if (tiny.size() > listed)
             out.push_back({"", 0, 0, "... and " + std::to_string(tiny.size() - listed) + " more numbers too small for a double"});
         if (!tiny.empty()) return std::nullopt;

@@ -86,7 +86,7 @@ BedGeometry to_bed(const json& scene) {
         // Numbers each within bounds that together make no bed (a main outside the outline).
         throw ConfigError("", {{"/scene/bed", 0, 0, e.what()}});
     }
-    // Strings that rounding puts at one position (a spacing of 1e-320 mm) pass every bound too.
+    // Strings that rounding puts at one position (a spacing of 1e-300 mm on a head) pass every bound too.
     if (std::string e = check_geometry(bed); !e.empty()) throw ConfigError("", {{"/scene/bed", 0, 0, e}});
     return bed;
 }

@@ -57,7 +57,7 @@ TEST_CASE("a number beyond the range of a double is an error, not infinity") {
     CHECK(d.message == "number 1e400 is beyond the range of a double");
 }
 
-TEST_CASE("a number too small for a double is an error, not 0, while subnormals and zeros are numbers") {
+TEST_CASE("a number below the smallest normal double is an error, not 0 or a few digits, while zeros are numbers") {
     // 1e-400 and 2.4e-324 round to 0 (the smallest double is 4.9e-324, and a value below half
     // of it rounds down): read silently, a friction of 1e-400 would become none at all.
     const auto d = only_problem("{\"name\": \"t\",\n \"mu\": [1, -1e-400]}");
@@ -75,14 +75,22 @@ TEST_CASE("a number too small for a double is an error, not 0, while subnormals 
     REQUIRE(out.size() == 11);
     CHECK(out.back().message == "... and 2 more numbers too small for a double");
     out.clear();
-    // Representable however small, or zero however written; inside a string it is text.
-    const auto parsed = parse_json_text(R"([4.9e-324, 3e-324, 1e-320, 0e-999, -0.000e-500, 0, "1e-400", {"2e-999": 1}])", out);
+    // Subnormal: a double holds 1e-320 as 9.99989e-321, three digits, and 4.9e-324 as the
+    // smallest double, one.
+    CHECK_FALSE(parse_json_text("[4.9e-324, 3e-324, 1e-320, -2.2e-308]", out).has_value());
+    REQUIRE(out.size() == 4);
+    CHECK(out[2].message == "number 1e-320 is too small for a double to hold in full precision (the smallest "
+                            "that it holds so is 2.2e-308)");
+    CHECK(out[3].column == 28);  // the '-'
+    out.clear();
+    // The smallest normal double and above, or zero however written; inside a string it is text.
+    const auto parsed = parse_json_text(
+        R"([2.2250738585072014e-308, 2.3e-308, 0e-999, -0.000e-500, 0, "1e-400", {"2e-999": 1}])", out);
     REQUIRE(parsed.has_value());
     CHECK(out.empty());
-    CHECK((*parsed)[0].get<double>() == std::numeric_limits<double>::denorm_min());
-    CHECK((*parsed)[1].get<double>() == std::numeric_limits<double>::denorm_min());  // rounds up
-    CHECK((*parsed)[2].get<double>() > 0.0);
-    CHECK((*parsed)[3].get<double>() == 0.0);
+    CHECK((*parsed)[0].get<double>() == std::numeric_limits<double>::min());
+    CHECK((*parsed)[1].get<double>() > 0.0);
+    CHECK((*parsed)[2].get<double>() == 0.0);
 }
 
 TEST_CASE("bytes that are not UTF-8 are refused with their position") {

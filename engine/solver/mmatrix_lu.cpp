@@ -92,6 +92,7 @@ void MMatrixLu::analyze(const Matrix& pattern) {
     m_d.assign(n, 0.0);
     m_w.assign(n, 0.0);
     m_z.assign(n, 0.0);
+    m_y.assign(n, 0.0);
 }
 
 bool MMatrixLu::factorize(const Matrix& a) {
@@ -132,7 +133,7 @@ bool MMatrixLu::factorize(const Matrix& a) {
 
 Eigen::VectorXd MMatrixLu::solve(const Eigen::VectorXd& b) const {
     const auto n = static_cast<size_t>(m_n);
-    std::vector<double> y(n);
+    std::vector<double>& y = m_y;  // scratch, every entry written before it is read
     for (size_t o = 0; o < n; ++o) y[static_cast<size_t>(m_new_of_old[o])] = b[static_cast<Eigen::Index>(o)];
     // L y = P b, L unit lower by columns. A column whose y is still zero changes nothing, so a
     // sparse b (a slip update's column, a point load) touches only what depends on it.
@@ -155,7 +156,7 @@ Eigen::VectorXd MMatrixLu::solve(const Eigen::VectorXd& b) const {
 
 Eigen::VectorXd MMatrixLu::solve_transpose(const Eigen::VectorXd& b) const {
     const auto n = static_cast<size_t>(m_n);
-    std::vector<double> y(n);
+    std::vector<double>& y = m_y;  // scratch, every entry written before it is read
     for (size_t o = 0; o < n; ++o) y[static_cast<size_t>(m_new_of_old[o])] = b[static_cast<Eigen::Index>(o)];
     for (size_t i = 0; i < n; ++i)  // R^T y = P b
         for (int p = m_col_outer[i]; p < m_col_outer[i + 1]; ++p)

@@ -48,7 +48,8 @@ private:
     std::vector<int> m_col_outer;      ///< column starts of L (and row starts of R)
     std::vector<int> m_col_rows;       ///< row index of each L entry (column index of R's)
     std::vector<double> m_b, m_l, m_r, m_d;
-    mutable std::vector<double> m_w, m_z;
+    mutable std::vector<double> m_w, m_z;  ///< factorize's scratch, zero between its rows
+    mutable std::vector<double> m_y;       ///< solve's scratch
 };
 
 }  // namespace stringbed

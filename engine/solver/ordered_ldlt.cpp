@@ -42,9 +42,33 @@ bool OrderedLdlt::positive_definite() const {
 }
 
 Eigen::VectorXd OrderedLdlt::solve(const Eigen::VectorXd& b) const {
-    // As SimplicialLDLT solves with its ordering: permute, solve P A P^T, permute back.
-    const Eigen::VectorXd x = m_ldlt.solve(m_p * b);
-    return m_pinv * x;
+    // As SimplicialLDLT<A, Lower, AMDOrdering> solves (permute, solve P A P^T = L D L^T, permute
+    // back), in the same order of operations, so the same numbers to the bit; but into one
+    // scratch vector, with the permutations fused into the first and last passes.
+    const Matrix& l = m_ldlt.matrixL().nestedExpression();  // L below its unit diagonal, rows ascending
+    const int* outer = l.outerIndexPtr();
+    const int* inner = l.innerIndexPtr();
+    const double* value = l.valuePtr();
+    const Eigen::VectorXd& d = m_ldlt.vectorD();
+    const int* p = m_p.indices().data();
+    const auto n = static_cast<int>(b.size());
+    m_y.resize(n);
+    double* y = m_y.data();
+    for (int o = 0; o < n; ++o) y[p[o]] = b[o];
+    for (int j = 0; j < n; ++j) {  // L y = P b, by columns; a zero entry changes nothing
+        const double yj = y[j];
+        if (yj == 0.0) continue;
+        for (int q = outer[j]; q < outer[j + 1]; ++q) y[inner[q]] -= value[q] * yj;
+    }
+    for (int j = 0; j < n; ++j) y[j] = (1.0 / d[j]) * y[j];  // as D^-1 y
+    for (int j = n; j-- > 0;) {  // L^T x = y, by rows of L^T
+        double s = y[j];
+        for (int q = outer[j]; q < outer[j + 1]; ++q) s -= value[q] * y[inner[q]];
+        y[j] = s;
+    }
+    Eigen::VectorXd x(n);
+    for (int o = 0; o < n; ++o) x[o] = y[p[o]];
+    return x;
 }
 
 }  // namespace stringbed

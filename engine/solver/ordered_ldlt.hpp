@@ -49,6 +49,7 @@ private:
     Matrix m_permuted;            ///< upper triangle of P A P^T
     std::vector<int> m_from;      ///< m_permuted's value k is a's value m_from[k]
     Eigen::SimplicialLDLT<Matrix, Eigen::Upper, Eigen::NaturalOrdering<int>> m_ldlt;
+    mutable Eigen::VectorXd m_y;  ///< solve's scratch: P b, then the solution in the AMD order
 };
 
 }  // namespace stringbed

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -143,11 +144,52 @@ void LoadPath::estimate_condition(Result& result) {
     }
 }
 
-bool LoadPath::check_lengths(const InPlaneState& state, Result& result) const {
-    const double shortest = m_assembler.shortest_length_mm(state, m_plan.in_plane_y);
+namespace {
+/// "cross 8 between mains 7 and 8", "main 1 between the frame and cross 1".
+std::string describe(const Topology& t, const Segment& seg) {
+    const bool cross = seg.kind == StringKind::cross;
+    const Crossing& any = t.nodes[static_cast<size_t>(seg.i >= 0 ? seg.i : seg.j)];
+    auto end = [&](int node) {
+        if (node < 0) return std::string("the frame");
+        const Crossing& c = t.nodes[static_cast<size_t>(node)];
+        return (cross ? "main " : "cross ") + std::to_string(cross ? c.main : c.cross);
+    };
+    return (cross ? "cross " + std::to_string(any.cross) : "main " + std::to_string(any.main)) + " between " +
+           end(seg.i) + " and " + end(seg.j);
+}
+}  // namespace
+
+bool LoadPath::check_lengths(const InPlaneState& before, const InPlaneState& after, double lambda0, double lambda1,
+                             int increment, Result& result) const {
+    const double shortest = m_assembler.shortest_length_mm(after, m_plan.in_plane_y);
     if (shortest > 0.0) return true;
+    // The first segment to reach zero between the two states, and the fraction of the way it does.
+    const Topology& topology = m_assembler.topology();
+    double first = std::numeric_limits<double>::infinity();
+    size_t which = 0;
+    for (size_t k = 0; k < topology.segments.size(); ++k) {
+        if (!m_plan.in_plane_y && topology.segments[k].kind == StringKind::main) continue;
+        const double end = m_assembler.current_length_mm(static_cast<int>(k), after);
+        if (end > 0.0) continue;
+        const double start = m_assembler.current_length_mm(static_cast<int>(k), before);
+        const double t = start > 0.0 ? start / (start - end) : 0.0;
+        if (t < first) {
+            first = t;
+            which = k;
+        }
+    }
+    const double lambda = lambda0 + first * (lambda1 - lambda0);
     std::ostringstream s;
-    s << "a slide exceeded a segment's length: the shortest segment would be " << shortest << " mm long";
+    s << std::setprecision(4);
+    if (increment > 0) {
+        s << "a slide exceeded a segment's length in increment " << increment << " of " << m_scene.solver.increments
+          << ": the shortest segment would be " << std::setprecision(6) << shortest << std::setprecision(4)
+          << " mm long; the first to reach 0, on ";
+    } else {
+        s << "a slide exceeds a segment's length: the first to reach 0, on ";
+    }
+    s << describe(topology, topology.segments[which]) << ", does so at " << 100.0 * lambda
+      << "% of the load (" << lambda * m_scene.load.force_N << " N)";
     result.status = Status::collapsed_segment;
     result.message = s.str();
     return false;
@@ -209,6 +251,7 @@ LoadPathState LoadPath::run_paper(Result& result) {
             duy = solve_in_plane(dfy, result);
             have_x = false;  // the shared LU now holds K_y
         }
+        const InPlaneState before = state.in_plane;
         state.uz += duz;
         if (m_plan.in_plane_x) state.in_plane.ux += dux;
         if (m_plan.in_plane_y) state.in_plane.uy += duy;
@@ -216,7 +259,7 @@ LoadPathState LoadPath::run_paper(Result& result) {
         if (n == 1) first_duz = duz[m_load_node];
         last_duz = duz[m_load_node];
         record(n * h, state, result);
-        if (!check_lengths(state.in_plane, result)) return state;
+        if (!check_lengths(before, state.in_plane, (n - 1) * h, n * h, n, result)) return state;
     }
     // Forward Euler along the load path is the left rectangle rule for the rate du/dlambda; its
     // leading error is h/2 (g(1) - g(0)), estimated from the first and last increments.
@@ -412,7 +455,7 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
         state.ux += step * piece.rate_x;
         if (m_plan.in_plane_y) state.uy += step * piece.rate_y;
         pieces.push_back(std::move(piece));
-        if (!check_lengths(state, result)) return false;
+        if (!check_lengths(on_piece(pieces.back(), lambda), state, lambda, lambda + step, 0, result)) return false;
         ++result.increments;
         if (step >= remaining) return true;
         lambda += step;

@@ -70,7 +70,13 @@ private:
     Vector solve_z(const Vector& rhs, Result& result);
     Vector solve_in_plane(const Vector& rhs, Result& result, bool check_residual = true);
     double in_plane_condition(Result& result) const;
-    bool check_lengths(const InPlaneState& state, Result& result) const;
+    /// Whether every segment is still longer than zero at `after`. Else fails with
+    /// collapsed_segment, saying which segment reaches zero first and at what load: the path from
+    /// `before` (load fraction lambda0) to `after` (lambda1) is straight, so each length is linear
+    /// along it. `increment` is the paper scheme's (its message also gives the shortest length it
+    /// reached), 0 for the adaptive trace.
+    bool check_lengths(const InPlaneState& before, const InPlaneState& after, double lambda0, double lambda1,
+                       int increment, Result& result) const;
     void record(double load_fraction, const LoadPathState& state, Result& result) const;
     LoadPathState zero_state() const;
 

@@ -130,8 +130,8 @@ void estimate_paper_error(const Scene& scene, const Plan& plan, const Assembler&
         // The exact trace finds a slide that exceeds a segment before full load: the model has no
         // state there, and the paper scheme reached full load only because its slides lag.
         r.status = Status::collapsed_segment;
-        r.message = a.message + ", before full load (found by the adaptive run behind the error "
-                                "estimate; the paper scheme's slides lag and miss it)";
+        r.message = a.message + " (found by the adaptive run behind the error estimate; the paper "
+                                "scheme's slides lag and miss it)";
         drop_full_load_results(r);
         return;
     }

@@ -6,6 +6,7 @@ stringbed_add_tests(engine_unit_tests
   solver/test_plan.cpp
   solver/test_condition.cpp
   solver/test_factorizations.cpp
-  solver/test_in_plane_equilibrium.cpp)
+  solver/test_in_plane_equilibrium.cpp
+  solver/test_collapse.cpp)
 target_link_libraries(engine_unit_tests PRIVATE stringbed_engine)
 add_subdirectory(geometry)

@@ -107,7 +107,9 @@ TEST_CASE("a paper point whose exact path collapses a segment fails, though its 
     CHECK(simulate(s, scheme).status == Status::ok);
     const Result r = simulate(s);
     CHECK(r.status == Status::collapsed_segment);
-    CHECK(r.message.find("before full load") != std::string::npos);
+    // Where and at what load the exact path collapses, as the adaptive point says it.
+    CHECK(r.message.rfind(exact.message + " (found by the adaptive run behind the error estimate", 0) == 0);
+    CHECK(exact.message.find("% of the load (") != std::string::npos);
     CHECK(std::isnan(r.stiffness_N_per_mm));
     CHECK(std::isnan(r.deflection_mm));
 }

@@ -90,13 +90,20 @@ bool LoadPath::factorize_in_plane(const InPlaneState& state, bool x, Result& res
 }
 
 namespace {
-/// Relative residual ||k du - rhs|| / ||rhs||, with norms that neither underflow nor overflow
-/// (blueNorm): the plain norm squares its entries, and a load of 1e-200 N or 1e160 N made it 0
-/// or infinite and the check say nothing.
+/// The 2-norm, also where squaring the entries would underflow or overflow (a load of 1e-200 N
+/// or 1e160 N made the plain norm 0 or infinite, and the residual check say nothing): the plain
+/// norm where its value shows that neither happened, else Eigen's scaled blueNorm (which costs a
+/// few times more).
+double safe_norm(const Vector& v) {
+    const double plain = v.norm();
+    return plain > 1e-150 && plain < 1e150 ? plain : v.blueNorm();
+}
+
+/// Relative residual ||k du - rhs|| / ||rhs||.
 void note_residual(const SparseMatrix& k, const Vector& du, const Vector& rhs, Result& result) {
-    const double norm = rhs.blueNorm();
+    const double norm = safe_norm(rhs);
     if (norm == 0.0) return;
-    keep_largest(result.residual, (k * du - rhs).blueNorm() / norm);
+    keep_largest(result.residual, safe_norm(k * du - rhs) / norm);
 }
 }  // namespace
 
@@ -398,7 +405,7 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
         have_base = updatable;
         return true;
     };
-    const double fx_norm = m_load.fx.blueNorm();
+    const double fx_norm = safe_norm(m_load.fx);
     std::vector<double> to_x(static_cast<size_t>(n)), to_y(static_cast<size_t>(n));
     // Every event flips at least one crossing; a path that flips more often than this chatters.
     const int max_events = 4 * static_cast<int>(n) + 16;
@@ -424,12 +431,12 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
             piece.rate_x = updates.rate();
             // The residual with the current K_x: from the base and the updates (the base when
             // there are none, as after a fresh factorization, which is then the current K_x).
-            double residual = (updates.multiply(m_kxy, piece.rate_x) - m_load.fx).blueNorm();
+            double residual = safe_norm(updates.multiply(m_kxy, piece.rate_x) - m_load.fx);
             if (updates.size() > 0 && !(residual <= 1e-10 * fx_norm)) {
                 // The update lost accuracy (a badly conditioned base): factorize afresh.
                 if (!refactorize_x()) return false;
                 piece.rate_x = updates.rate();
-                residual = (m_kxy * piece.rate_x - m_load.fx).blueNorm();
+                residual = safe_norm(m_kxy * piece.rate_x - m_load.fx);
             }
             if (fx_norm > 0.0) keep_largest(result.residual, residual / fx_norm);
         }

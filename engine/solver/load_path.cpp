@@ -166,10 +166,8 @@ std::string describe(const Topology& t, const Segment& seg) {
 }
 }  // namespace
 
-bool LoadPath::check_lengths(const InPlaneState& before, const InPlaneState& after, double lambda0, double lambda1,
-                             int increment, Result& result) const {
-    const double shortest = m_assembler.shortest_length_mm(after, m_plan.in_plane_y);
-    if (shortest > 0.0) return true;
+void LoadPath::fail_collapsed(const InPlaneState& before, const InPlaneState& after, double shortest, double lambda0,
+                              double lambda1, int increment, Result& result) const {
     // The first segment to reach zero between the two states, and the fraction of the way it does.
     const Topology& topology = m_assembler.topology();
     double first = std::numeric_limits<double>::infinity();
@@ -199,7 +197,6 @@ bool LoadPath::check_lengths(const InPlaneState& before, const InPlaneState& aft
       << "% of the load (" << lambda * m_scene.load.force_N << " N)";
     result.status = Status::collapsed_segment;
     result.message = s.str();
-    return false;
 }
 
 void LoadPath::record(double load_fraction, const LoadPathState& state, Result& result) const {
@@ -258,7 +255,6 @@ LoadPathState LoadPath::run_paper(Result& result) {
             duy = solve_in_plane(dfy, result);
             have_x = false;  // the shared LU now holds K_y
         }
-        const InPlaneState before = state.in_plane;
         state.uz += duz;
         if (m_plan.in_plane_x) state.in_plane.ux += dux;
         if (m_plan.in_plane_y) state.in_plane.uy += duy;
@@ -266,6 +262,12 @@ LoadPathState LoadPath::run_paper(Result& result) {
         if (n == 1) first_duz = duz[m_load_node];
         last_duz = duz[m_load_node];
         record(n * h, state, result);
+        const auto before = [&] {
+            InPlaneState b = state.in_plane;
+            if (m_plan.in_plane_x) b.ux -= dux;
+            if (m_plan.in_plane_y) b.uy -= duy;
+            return b;
+        };
         if (!check_lengths(before, state.in_plane, (n - 1) * h, n * h, n, result)) return state;
     }
     // Forward Euler along the load path is the left rectangle rule for the rate du/dlambda; its
@@ -462,7 +464,8 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
         state.ux += step * piece.rate_x;
         if (m_plan.in_plane_y) state.uy += step * piece.rate_y;
         pieces.push_back(std::move(piece));
-        if (!check_lengths(on_piece(pieces.back(), lambda), state, lambda, lambda + step, 0, result)) return false;
+        if (!check_lengths([&] { return on_piece(pieces.back(), lambda); }, state, lambda, lambda + step, 0, result))
+            return false;
         ++result.increments;
         if (step >= remaining) return true;
         lambda += step;

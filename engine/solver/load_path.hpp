@@ -72,11 +72,19 @@ private:
     double in_plane_condition(Result& result) const;
     /// Whether every segment is still longer than zero at `after`. Else fails with
     /// collapsed_segment, saying which segment reaches zero first and at what load: the path from
-    /// `before` (load fraction lambda0) to `after` (lambda1) is straight, so each length is linear
-    /// along it. `increment` is the paper scheme's (its message also gives the shortest length it
-    /// reached), 0 for the adaptive trace.
-    bool check_lengths(const InPlaneState& before, const InPlaneState& after, double lambda0, double lambda1,
-                       int increment, Result& result) const;
+    /// before(), at load fraction lambda0, to `after`, at lambda1, is straight, so each length is
+    /// linear along it. `increment` is the paper scheme's (its message also gives the shortest
+    /// length it reached), 0 for the adaptive trace. before() is called only on a collapse.
+    template <typename Before>
+    bool check_lengths(Before&& before, const InPlaneState& after, double lambda0, double lambda1, int increment,
+                       Result& result) const {
+        const double shortest = m_assembler.shortest_length_mm(after, m_plan.in_plane_y);
+        if (shortest > 0.0) return true;
+        fail_collapsed(before(), after, shortest, lambda0, lambda1, increment, result);
+        return false;
+    }
+    void fail_collapsed(const InPlaneState& before, const InPlaneState& after, double shortest, double lambda0,
+                        double lambda1, int increment, Result& result) const;
     void record(double load_fraction, const LoadPathState& state, Result& result) const;
     LoadPathState zero_state() const;
 

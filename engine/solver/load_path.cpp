@@ -92,11 +92,11 @@ bool LoadPath::factorize_in_plane(const InPlaneState& state, bool x, Result& res
 namespace {
 /// The 2-norm, also where squaring the entries would underflow or overflow (a load of 1e-200 N
 /// or 1e160 N made the plain norm 0 or infinite, and the residual check say nothing): the plain
-/// norm where its value shows that neither happened, else Eigen's scaled blueNorm (which costs a
-/// few times more).
+/// norm where its value shows that neither happened, else Eigen's stableNorm, which scales by
+/// the largest entry (blueNorm, cheaper, returns 0 for entries near 1e-322).
 double safe_norm(const Vector& v) {
     const double plain = v.norm();
-    return plain > 1e-150 && plain < 1e150 ? plain : v.blueNorm();
+    return plain > 1e-150 && plain < 1e150 ? plain : v.stableNorm();
 }
 
 /// Relative residual ||k du - rhs|| / ||rhs||.
@@ -152,7 +152,7 @@ void LoadPath::estimate_condition(Result& result) {
 }
 
 namespace {
-/// "cross 8 between mains 7 and 8", "main 1 between the frame and cross 1".
+/// "cross 8 between main 7 and main 8", "main 1 between the frame and cross 1".
 std::string describe(const Topology& t, const Segment& seg) {
     const bool cross = seg.kind == StringKind::cross;
     const Crossing& any = t.nodes[static_cast<size_t>(seg.i >= 0 ? seg.i : seg.j)];
@@ -183,18 +183,20 @@ void LoadPath::fail_collapsed(const InPlaneState& before, const InPlaneState& af
             which = k;
         }
     }
-    const double lambda = lambda0 + first * (lambda1 - lambda0);
     std::ostringstream s;
     s << std::setprecision(4);
     if (increment > 0) {
+        // The scheme's slides lag the exact ones, so where in the increment its own straight step
+        // crosses zero says little of the load at which the bed gives way: the increment's range.
         s << "a slide exceeded a segment's length in increment " << increment << " of " << m_scene.solver.increments
-          << ": the shortest segment would be " << std::setprecision(6) << shortest << std::setprecision(4)
-          << " mm long; the first to reach 0, on ";
+          << " (" << 100.0 * lambda0 << "% to " << 100.0 * lambda1 << "% of the load): the shortest segment would be "
+          << std::setprecision(6) << shortest << " mm long, the first to reach 0 being on "
+          << describe(topology, topology.segments[which]);
     } else {
-        s << "a slide exceeds a segment's length: the first to reach 0, on ";
+        const double lambda = lambda0 + first * (lambda1 - lambda0);
+        s << "a slide exceeds a segment's length: the first to reach 0, on " << describe(topology, topology.segments[which])
+          << ", does so at " << 100.0 * lambda << "% of the load (" << lambda * m_scene.load.force_N << " N)";
     }
-    s << describe(topology, topology.segments[which]) << ", does so at " << 100.0 * lambda
-      << "% of the load (" << lambda * m_scene.load.force_N << " N)";
     result.status = Status::collapsed_segment;
     result.message = s.str();
 }

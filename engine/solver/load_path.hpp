@@ -73,8 +73,9 @@ private:
     /// Whether every segment is still longer than zero at `after`. Else fails with
     /// collapsed_segment, saying which segment reaches zero first and at what load: the path from
     /// before(), at load fraction lambda0, to `after`, at lambda1, is straight, so each length is
-    /// linear along it. `increment` is the paper scheme's (its message also gives the shortest
-    /// length it reached), 0 for the adaptive trace. before() is called only on a collapse.
+    /// linear along it. `increment` is the paper scheme's (its message gives the increment's load
+    /// range and the shortest length it reached instead of the load), 0 for the adaptive trace.
+    /// before() is called only on a collapse.
     template <typename Before>
     bool check_lengths(Before&& before, const InPlaneState& after, double lambda0, double lambda1, int increment,
                        Result& result) const {

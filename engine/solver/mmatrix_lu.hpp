@@ -14,6 +14,7 @@
 
 namespace stringbed {
 
+/// One object serves one thread: solve() is const but writes the object's scratch vector.
 class MMatrixLu {
 public:
     using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;

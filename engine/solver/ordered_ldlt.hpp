@@ -15,6 +15,7 @@
 
 namespace stringbed {
 
+/// One object serves one thread: solve() is const but writes the object's scratch vector.
 class OrderedLdlt {
 public:
     using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;

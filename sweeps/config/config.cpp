@@ -82,6 +82,8 @@ std::string apply_set(json& document, const std::string& set, const Schema& sche
     if (!parsed && meant_as_json && !not_json.empty()) {
         std::string why = not_json.front().message;
         if (why.rfind("invalid JSON: ", 0) == 0) why.erase(0, std::string_view("invalid JSON: ").size());
+        // A number beyond what a double holds is JSON: the message says what is wrong with it.
+        if (why.rfind("number ", 0) == 0) return fail(why);
         return fail("the value is not valid JSON: " + why);
     }
     const json value = parsed ? *parsed : json(text);

@@ -366,9 +366,9 @@ std::optional<nlohmann::json> parse_json_text(std::string_view text, std::vector
         for (std::size_t k = 0; k < std::min(tiny.size(), listed); ++k)
             out.push_back(at(text, static_cast<std::size_t>(tiny[k].literal.data() - text.data()),
                              "number " + std::string(tiny[k].literal) +
-                                 (tiny[k].zero ? " is too small for a double and would read as 0 (the smallest is 4.9e-324)"
-                                               : " is too small for a double to hold in full precision (the smallest "
-                                                 "that it holds so is 2.2e-308)")));
+                                 (tiny[k].zero ? " is too small for a double and would read as 0"
+                                               : " is too small for a double to hold in full precision") +
+                                 " (a number that is not 0 must be at least 2.2250738585072014e-308 in magnitude)"));
         if (tiny.size() > listed)
             out.push_back({"", 0, 0, "... and " + std::to_string(tiny.size() - listed) + " more numbers too small for a double"});
         if (!tiny.empty()) return std::nullopt;

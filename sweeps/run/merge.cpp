@@ -296,7 +296,7 @@ MergeSummary merge_shards(const fs::path& dir)
             throw MergeError(e.what());
         }
         if (const auto refused = unmergeable(existing))
-            throw MergeError(dir.string() + ": " + *refused + "; merge shards in a folder of their own");
+            throw MergeError(dir.string() + ": " + *refused + "; merge the shards in a folder of their own");
         // What the earlier merge wrote; the tables come after it, from its config.
         earlier = {"field.csv", "curve.csv", "summary.csv"};
         if (const auto tables = existing.config.find("tables");

@@ -71,3 +71,32 @@ TEST_CASE("every scene of the stability catalogue converges or fails with a spec
     std::printf("stability catalogue: %d files, %d points, %d ended with a failure status\n", files, points, failed);
     CHECK(files >= 6);
 }
+
+TEST_CASE("a scene scaled in its tensions and load gives the same slips, condition and residuals") {
+    // scaled.json scales the specimen's tensions and load by 5e-309 and 1e300: the equations are
+    // the same up to that factor, so the stiffness scales by it and nothing else may change. The
+    // residual is the check's: a norm that underflows or overflows reads it as 0 or not at all.
+    const fs::path dir = fs::path(STRINGBED_SOURCE_DIR) / "tests" / "stability";
+    const sweeps::Config config = sweeps::load_config(read(dir / "scaled.json"), "scaled.json");
+    const sweeps::Expansion expansion(config);
+    REQUIRE(expansion.size() == 8);
+    for (std::size_t i = 0; i < expansion.size(); ++i) {
+        CAPTURE(i);
+        const Scene scaled = sweeps::to_scene(expansion.scene(i));
+        Scene unit = scaled;
+        const double factor = scaled.load.force_N / 100.0;
+        unit.mains.tension_N /= factor;
+        unit.crosses.tension_N /= factor;
+        unit.load.force_N = 100.0;
+        REQUIRE(std::abs(unit.mains.tension_N / 200.0 - 1.0) < 1e-12);
+        const Result a = simulate(scaled), b = simulate(unit);
+        REQUIRE(a.status == Status::ok);
+        REQUIRE(b.status == Status::ok);
+        CHECK(a.slipped == b.slipped);
+        CHECK(std::abs(a.stiffness_N_per_mm / (factor * b.stiffness_N_per_mm) - 1.0) < 1e-12);
+        CHECK(std::abs(a.condition / b.condition - 1.0) < 1e-10);
+        CHECK(a.residual > 0.0);
+        CHECK(a.residual < 100.0 * b.residual);
+        CHECK(b.residual < 100.0 * a.residual);
+    }
+}

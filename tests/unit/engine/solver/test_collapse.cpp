@@ -45,12 +45,12 @@ TEST_CASE("a collapse is reported with the segment and the load at which it reac
     CHECK(contains(adaptive.message, where));
 
     // The paper's increments are exact here (K_x is constant), so the collapse falls inside
-    // increment 47, at the same load; after it the segment is 12 - 0.47 u_x(1) long.
+    // increment 47; after it the segment is 12 - 0.47 u_x(1) long.
     const Result paper = simulate(single_crossing(Method::paper));
     CAPTURE(paper.message);
     CHECK(paper.status == Status::collapsed_segment);
-    CHECK(contains(paper.message, "in increment 47 of 100"));
-    CHECK(contains(paper.message, where));
+    CHECK(contains(paper.message, "in increment 47 of 100 (46% to 47% of the load)"));
+    CHECK(contains(paper.message, "the first to reach 0 being on cross 1 between main 1 and the frame"));
     const double after = 12.0 - 0.47 * f_x / (2.0 * 200.0 / 12.0);
     REQUIRE(std::abs(after - (-0.210958)) < 1e-6);
     CHECK(contains(paper.message, "the shortest segment would be -0.210958 mm long"));

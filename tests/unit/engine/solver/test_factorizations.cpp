@@ -106,6 +106,9 @@ TEST_CASE("the ordered LDLT solves the z system to the bit as SimplicialLDLT wit
             const Vector x = ordered.solve(b);
             CHECK(x == eigen.solve(b));
             CHECK((k * x - b).norm() <= 1e-13 * b.norm());
+            // A point load: zeros in b (and in its forward solve) that both skip.
+            const Vector e = Vector::Unit(n, n / 2);
+            CHECK(ordered.solve(e) == eigen.solve(e));
         }
     });
 }

@@ -63,7 +63,8 @@ TEST_CASE("a number below the smallest normal double is an error, not 0 or a few
     const auto d = only_problem("{\"name\": \"t\",\n \"mu\": [1, -1e-400]}");
     CHECK(d.line == 2);
     CHECK(d.column == 12);  // the '-': ' "mu": [1, ' is 11 characters
-    CHECK(d.message == "number -1e-400 is too small for a double and would read as 0 (the smallest is 4.9e-324)");
+    CHECK(d.message == "number -1e-400 is too small for a double and would read as 0 (a number that is not 0 must "
+                       "be at least 2.2250738585072014e-308 in magnitude)");
     std::vector<Diagnostic> out;
     CHECK_FALSE(parse_json_text("[2.4e-324, 1E-999]", out).has_value());
     CHECK(out.size() == 2);  // each such number is reported
@@ -79,8 +80,8 @@ TEST_CASE("a number below the smallest normal double is an error, not 0 or a few
     // smallest double, one.
     CHECK_FALSE(parse_json_text("[4.9e-324, 3e-324, 1e-320, -2.2e-308]", out).has_value());
     REQUIRE(out.size() == 4);
-    CHECK(out[2].message == "number 1e-320 is too small for a double to hold in full precision (the smallest "
-                            "that it holds so is 2.2e-308)");
+    CHECK(out[2].message == "number 1e-320 is too small for a double to hold in full precision (a number that is "
+                            "not 0 must be at least 2.2250738585072014e-308 in magnitude)");
     CHECK(out[3].column == 28);  // the '-'
     out.clear();
     // The smallest normal double and above, or zero however written; inside a string it is text.

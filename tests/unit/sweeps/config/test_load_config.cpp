@@ -32,7 +32,7 @@ TEST_CASE("--set: values parsed as JSON, else taken as strings, applied before v
     CHECK(problems[0].message == R"(--set scene.load.at={"main": 4, "main": 5}: the value is not valid JSON: )"
                                  "the key appears twice in its object; keep one");
     CHECK(problems[1].message ==
-          "--set scene.load.force_N=1e400: the value is not valid JSON: number 1e400 is beyond the range of a double");
+          "--set scene.load.force_N=1e400: number 1e400 is beyond the range of a double");
     CHECK(problems[2].message.rfind("--set scene.load.at=[1: the value is not valid JSON: syntax error", 0) == 0);
     o.sets = {"scene.bed.shape=preset", "scene.bed.preset=16x19-100"};
     const auto preset = load_config(R"({"name": "t", "scene": {"bed": {"shape": "rectangle"}, "load": {"at": "centre"}}})",

@@ -360,6 +360,18 @@ TEST_CASE("a shard is refused at once in a folder that holds a finished unsharde
                                            " is a shard's folder; write the shards to a folder of their own");
     }
 
+    // Shards moved by hand into such folders: merge refuses them too, in the same words.
+    ScratchDir moved;
+    run_shard(config, moved.path(), 0, 2);
+    run_shard(config, moved.path(), 1, 2);
+    for (const char* shard : {"shard-0-of-2", "shard-1-of-2"}) fs::rename(moved / shard, dir / shard);
+    CHECK(merge_error(dir.path()) ==
+          dir.path().string() + ": holds an unsharded run's results; merge the shards in a folder of their own");
+    fs::copy(dir / "shard-0-of-2", shards / "shard-0-of-2" / "shard-0-of-2", fs::copy_options::recursive);
+    fs::copy(dir / "shard-1-of-2", shards / "shard-0-of-2" / "shard-1-of-2", fs::copy_options::recursive);
+    CHECK(merge_error(shards / "shard-0-of-2") ==
+          (shards / "shard-0-of-2").string() + ": is a shard's folder; merge the shards in a folder of their own");
+
     // A folder that holds a merge of the shards takes them again (a task run a second time).
     ScratchDir merged;
     run_shard(config, merged.path(), 0, 2);

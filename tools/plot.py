@@ -440,6 +440,7 @@ class Field:
 # Figures
 
 FIGURE_WIDTH_IN = 8.0  # 800 px at the default 100 dpi: a README's width, text at its own size
+MAX_DPI = 4000.0  # 32,000 px across: below matplotlib's limit of 2^16 pixels a side
 
 plt.rcParams.update({
     "font.size": 11, "axes.titlesize": 12, "axes.labelsize": 11, "legend.fontsize": 9.5,
@@ -459,14 +460,24 @@ def check_output(path):
 
 def save(fig, path, dpi):
     parent = os.path.dirname(os.path.abspath(path))
-    os.makedirs(parent, exist_ok=True)
     metadata = {"Software": "stringbed tools/plot.py"} if path.lower().endswith(".png") else None
     if path.lower().endswith(".pdf"):
         metadata = {"Creator": "stringbed tools/plot.py", "CreationDate": None}
     elif path.lower().endswith(".svg"):
         metadata = {"Date": None}
-    fig.savefig(path, dpi=dpi, metadata=metadata)
-    plt.close(fig)
+    try:
+        try:
+            os.makedirs(parent, exist_ok=True)
+        except FileExistsError:
+            raise PlotError(f'--out "{path}": a file stands where its folder must be') from None
+        except OSError as error:
+            raise PlotError(f'--out "{path}": cannot create its folder: {error.strerror or error}') from None
+        try:
+            fig.savefig(path, dpi=dpi, metadata=metadata)
+        except OSError as error:  # a folder named like the figure, a full disk
+            raise PlotError(f'--out "{path}": cannot write it: {error.strerror or error}') from None
+    finally:
+        plt.close(fig)
     print(f"{PROGRAM}: wrote {path}")
 
 
@@ -514,8 +525,8 @@ def cmd_deformed(args):
     points = optional_points(args.dir)
     index = row_of_point(points, field.point)
     config = read_manifest_config(args.dir)
-    if not (args.scale > 0):
-        raise PlotError(f"--scale {args.scale}: must be > 0")
+    if not (0 < args.scale < math.inf):
+        raise PlotError(f"--scale {args.scale}: must be a finite number > 0")
 
     fig = plt.figure(figsize=(FIGURE_WIDTH_IN, 6.4))
     ax = fig.add_subplot(projection="3d")
@@ -960,7 +971,7 @@ def build_parser():
         command = commands.add_parser(name, help=help_text, description=help_text)
         command.set_defaults(function=function)
         command.add_argument("--out", required=True, metavar="FILE", help="figure to write: .png, .svg or .pdf")
-        command.add_argument("--dpi", type=float, default=100.0, help="pixels per inch (default 100: 800 px wide)")
+        command.add_argument("--dpi", type=float, default=100.0, help="pixels per inch, at most 4000 (default 100: 800 px wide)")
         return command
 
     deformed = add("deformed", cmd_deformed, "the deformed bed of one point in 3-D, u_z exaggerated (field.csv)")
@@ -1009,8 +1020,11 @@ def main(argv=None):
     args = build_parser().parse_args(argv)
     try:
         check_output(args.out)
-        if not (args.dpi > 0):
-            raise PlotError(f"--dpi {args.dpi}: must be > 0")
+        # matplotlib draws at most 2^16 pixels a side; the figures are 8 inches wide.
+        if not (0 < args.dpi <= MAX_DPI):
+            raise PlotError(f"--dpi {args.dpi}: must be > 0 and at most {MAX_DPI:g}")
+        if getattr(args, "arrow_scale", None) is not None and not (0 < args.arrow_scale < math.inf):
+            raise PlotError(f"--arrow-scale {args.arrow_scale}: must be a finite number > 0")
         if getattr(args, "cmap", None) is not None and args.cmap not in matplotlib.colormaps:
             near = difflib.get_close_matches(args.cmap, list(matplotlib.colormaps), n=1)
             raise PlotError(f'--cmap "{args.cmap}": not a matplotlib colour map'

@@ -224,7 +224,15 @@ def errors():
         ("an unknown output type", ["curves", data("tension"), "--out", out("curves.jpg")], ".png"),
         ("a --where value no point has", ["series", data("tension"), "--x", "scene.mains.tension_N", "--y", "slipped",
                                           "--where", "scene.mains.tension_N=1"], "150"),
+        ("an --out under a file", ["curves", data("tension"), "--out", os.path.join(out("a-file"), "curves.png")], "a file stands"),
+        ("an --out that is a folder", ["curves", data("tension"), "--out", out("a-folder.png")], "a-folder.png"),
+        ("a dpi beyond matplotlib's image size", ["curves", data("tension"), "--dpi", "100000"], "at most 4000"),
+        ("an infinite exaggeration", ["deformed", data("oblique"), "--scale", "inf"], "--scale inf"),
+        ("a negative arrow scale", ["slipmap", data("oblique"), "--arrows", "--arrow-scale", "-1"], "--arrow-scale"),
     ]
+    with open(out("a-file"), "w", encoding="utf-8") as f:
+        f.write("a file, not a folder\n")
+    os.makedirs(out("a-folder.png"), exist_ok=True)
     for what, args, named in cases:
         if "--out" not in args:
             args = args + ["--out", out("error.png")]

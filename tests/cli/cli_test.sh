@@ -96,6 +96,13 @@ version_and_plan)
     expect_exit 2 "$stringbed" run --shard 4/4 --out shard-out
     expect_in stderr "stringbed: --shard: expected 0 <= K < N, got '4/4' (stringbed --help)"
     [[ ! -e shard-out ]] || fail "--shard 4/4 created its output directory"
+    # Output that stdout cannot take (a full device) is an output error, not a success.
+    for command in bed plan; do
+        got=0
+        "$stringbed" $command >/dev/full 2>"$work/stderr" || got=$?
+        [[ $got == 3 ]] || fail "$command into a full stdout exited $got, expected 3"
+        expect_in "$work/stderr" "stringbed: cannot write to standard output"
+    done
     ;;
 
 run_default)

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <mutex>
 #include <sstream>
+#include <string>
 #include <thread>
 
 namespace stringbed::cli {
@@ -35,7 +36,8 @@ std::string first_values(const std::vector<nlohmann::json>& values, std::size_t 
 void print_axes(const char* kind, const std::vector<sweeps::Axis>& axes)
 {
     for (const sweeps::Axis& axis : axes) {
-        std::cout << "  " << kind << "  " << axis.path << "  " << axis.values.size() << " values: "
+        std::cout << "  " << kind << "  " << axis.path << "  " << axis.values.size()
+                  << (axis.values.size() == 1 ? " value: " : " values: ")
                   << first_values(axis.values) << '\n';
     }
 }
@@ -77,7 +79,8 @@ int plan_command(const PlanArgs& args)
     std::cout << "points: " << points << '\n';
 
     const std::size_t shown = std::min<std::size_t>(points, 10);
-    std::cout << "first " << shown << " points:\n  point  parameter_hash";
+    std::cout << (shown == 1 ? std::string("the point:") : "first " + std::to_string(shown) + " points:")
+              << "\n  point  parameter_hash";
     for (const std::string& path : expansion.paths()) {
         std::cout << "  " << path;
     }
@@ -132,7 +135,7 @@ int plan_command(const PlanArgs& args)
     // Each thread runs whole points: the busiest runs ceil(points / jobs) of them.
     const double estimate_s = per_point_ms * static_cast<double>(points / jobs + (points % jobs != 0)) / 1000.0;
     if (finished) {
-        out << "calibration: " << done << " points, " << per_point_ms << " ms per point";
+        out << "calibration: " << done << (done == 1 ? " point, " : " points, ") << per_point_ms << " ms per point";
         if (calibration.failed > 0) {
             out << " (" << calibration.failed << " failed)";
         }

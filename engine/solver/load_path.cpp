@@ -10,12 +10,7 @@
 namespace stringbed {
 
 namespace {
-/// Both systems are non-singular M-matrices (docs/model.md), so their inverses are non-negative
-/// and ||A^-1||_1 = ||A^-T 1||_inf exactly: one solve gives cond_1(A) = ||A||_1 ||A^-1||_1.
-/// `solve_ones(c)` is A^-T (c 1); c = min(1, ||A||_1) keeps the solve's values from overflowing
-/// where ||A^-1||_1 alone would (strings of 1e-300 N: about 1e301, for a condition near 170).
-template <typename SolveOnes>
-double condition_1(const SparseMatrix& a, SolveOnes&& solve_ones);
+/// The 1-norm: the largest column sum of |a|.
 double norm1(const SparseMatrix& a) {
     double worst = 0.0;
     for (int col = 0; col < a.outerSize(); ++col) {
@@ -25,6 +20,10 @@ double norm1(const SparseMatrix& a) {
     }
     return worst;
 }
+/// Both systems are non-singular M-matrices (docs/model.md), so their inverses are non-negative
+/// and ||A^-1||_1 = ||A^-T 1||_inf exactly: one solve gives cond_1(A) = ||A||_1 ||A^-1||_1.
+/// `solve_ones(c)` is A^-T (c 1); c = min(1, ||A||_1) keeps the solve's values from overflowing
+/// where ||A^-1||_1 alone would (strings of 1e-300 N: about 1e301, for a condition near 170).
 template <typename SolveOnes>
 double condition_1(const SparseMatrix& a, SolveOnes&& solve_ones) {
     const double norm = norm1(a);

@@ -21,8 +21,7 @@ int bed_command(const BedArgs& args) {
     if (!config) return exit_usage;
     const sweeps::Expansion expansion(*config);
     if (args.point >= expansion.size()) {
-        report_error("--point " + std::to_string(args.point) + ": the sweep has " +
-                     std::to_string(expansion.size()) + (expansion.size() == 1 ? " point" : " points") +
+        report_error("--point " + std::to_string(args.point) + ": the sweep has " + count_of(expansion.size(), "point") +
                      ", numbered from 0");
         return exit_usage;
     }

@@ -15,6 +15,8 @@ namespace stringbed::cli {
 
 void report_error(const std::string& message) { std::cerr << "stringbed: " << sweeps::one_line(message) << '\n'; }
 
+std::string count_of(std::size_t n, const char* one) { return std::to_string(n) + " " + one + (n == 1 ? "" : "s"); }
+
 void report_scene_error(const sweeps::Config& config, std::optional<std::size_t> point,
                         const sweeps::ConfigError& error)
 {

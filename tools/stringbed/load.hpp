@@ -17,6 +17,9 @@ std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args, unsi
 /// Prints "stringbed: MESSAGE" on stderr.
 void report_error(const std::string& message);
 
+/// "1 point", "4 points": `n` and the noun `one`, plural but for 1.
+std::string count_of(std::size_t n, const char* one);
+
 /// Prints each problem of a scene built from the config, one line each, as
 /// "SOURCE: point N: POINTER: MESSAGE" (without "point N" for the config's own scene).
 void report_scene_error(const sweeps::Config& config, std::optional<std::size_t> point,

@@ -160,34 +160,27 @@ int main(int argc, char** argv)
         return exit_usage;
     }
 
-    // What a command printed may still sit in the buffer: a full disk or device behind stdout
-    // shows only when it is flushed, and must not pass for success.
-    const auto flushed = [](int code) {
-        std::cout.flush();
-        if (std::cout) return code;
-        report_error("cannot write to standard output (a full disk or device?)");
-        return exit_io;
+    const auto dispatch = [&]() {
+        if (run_cmd->parsed()) {
+            run.command_line.assign(argv, argv + argc);
+            return run_command(run);
+        }
+        if (merge_cmd->parsed()) return merge_command(merge_dir);
+        if (plan_cmd->parsed()) return plan_command(plan);
+        if (bed_cmd->parsed()) return bed_command(bed);
+        if (converge_cmd->parsed()) return converge_command(converge);
+        return compare_command(compare);
     };
     // Each command reports what it can diagnose itself; anything else is a defect of the tool,
     // reported in one line too rather than by std::terminate.
     try {
-        if (run_cmd->parsed()) {
-            run.command_line.assign(argv, argv + argc);
-            return flushed(run_command(run));
-        }
-        if (merge_cmd->parsed()) {
-            return flushed(merge_command(merge_dir));
-        }
-        if (plan_cmd->parsed()) {
-            return flushed(plan_command(plan));
-        }
-        if (bed_cmd->parsed()) {
-            return flushed(bed_command(bed));
-        }
-        if (converge_cmd->parsed()) {
-            return flushed(converge_command(converge));
-        }
-        return flushed(compare_command(compare));
+        const int code = dispatch();
+        // What the command printed may still sit in the buffer: a full disk or device behind
+        // stdout shows only when it is flushed, and must not pass for success.
+        std::cout.flush();
+        if (std::cout) return code;
+        report_error("cannot write to standard output (a full disk or device?)");
+        return exit_io;
     } catch (const std::exception& error) {
         report_error(std::string("internal error: ") + error.what() + " (please report it with the config)");
         return exit_internal;

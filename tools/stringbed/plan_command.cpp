@@ -36,8 +36,7 @@ std::string first_values(const std::vector<nlohmann::json>& values, std::size_t 
 void print_axes(const char* kind, const std::vector<sweeps::Axis>& axes)
 {
     for (const sweeps::Axis& axis : axes) {
-        std::cout << "  " << kind << "  " << axis.path << "  " << axis.values.size()
-                  << (axis.values.size() == 1 ? " value: " : " values: ")
+        std::cout << "  " << kind << "  " << axis.path << "  " << count_of(axis.values.size(), "value") << ": "
                   << first_values(axis.values) << '\n';
     }
 }
@@ -135,15 +134,15 @@ int plan_command(const PlanArgs& args)
     // Each thread runs whole points: the busiest runs ceil(points / jobs) of them.
     const double estimate_s = per_point_ms * static_cast<double>(points / jobs + (points % jobs != 0)) / 1000.0;
     if (finished) {
-        out << "calibration: " << done << (done == 1 ? " point, " : " points, ") << per_point_ms << " ms per point";
+        out << "calibration: " << count_of(done, "point") << ", " << per_point_ms << " ms per point";
         if (calibration.failed > 0) {
             out << " (" << calibration.failed << " failed)";
         }
-        out << '\n' << "estimated run time: " << duration_text(estimate_s) << " with " << jobs << (jobs == 1 ? " thread\n" : " threads\n");
+        out << '\n' << "estimated run time: " << duration_text(estimate_s) << " with " << count_of(jobs, "thread") << '\n';
     } else {
         out << "calibration: " << done << " points done; point " << done << " still running after "
             << duration_text(std::chrono::duration<double>(patience).count()) << '\n'
-            << "estimated run time: more than " << duration_text(estimate_s) << " with " << jobs << (jobs == 1 ? " thread\n" : " threads\n");
+            << "estimated run time: more than " << duration_text(estimate_s) << " with " << count_of(jobs, "thread") << '\n';
     }
     std::cout << out.str() << std::flush;
     if (!finished) {

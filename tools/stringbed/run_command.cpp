@@ -191,11 +191,8 @@ int run_command(const RunArgs& args)
             return code;
         }
     }
-    const auto count = [](std::size_t n, const char* one) {
-        return std::to_string(n) + " " + one + (n == 1 ? "" : "s");
-    };
     std::cout << (summary.already_complete ? "already complete: " : "wrote ")
-              << sweeps::one_line((summary.dir / "points.csv").string()) << ": " << count(summary.points, "point") << ", "
+              << sweeps::one_line((summary.dir / "points.csv").string()) << ": " << count_of(summary.points, "point") << ", "
               << summary.failures << " failed";
     if (summary.resumed_points > 0 && !summary.already_complete) {
         std::cout << " (" << summary.resumed_points << " kept from the interrupted run)";
@@ -203,7 +200,7 @@ int run_command(const RunArgs& args)
     if (!summary.already_complete) {
         char elapsed[32];
         std::snprintf(elapsed, sizeof elapsed, seconds < 100.0 ? "%.3g s" : "%.0f s", seconds);
-        std::cout << ", " << count(static_cast<std::size_t>(summary.threads), "thread") << ", " << elapsed;
+        std::cout << ", " << count_of(static_cast<std::size_t>(summary.threads), "thread") << ", " << elapsed;
     }
     std::cout << '\n';
     return summary.failures > 0 && !args.failed_points_ok ? exit_points_failed : exit_ok;

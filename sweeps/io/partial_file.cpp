@@ -203,7 +203,23 @@ PartialFile write_synced(const std::filesystem::path& dir, std::string_view name
 
 void create_output_directory(const std::filesystem::path& dir)
 {
+    // A file where the folder or one of its parents must be: say which, rather than the system's
+    // "Not a directory" (or "File exists").
     std::error_code error;
+    for (std::filesystem::path at = dir; !at.empty(); at = at.parent_path()) {
+        const std::filesystem::file_status status = std::filesystem::status(at, error);
+        if (std::filesystem::exists(status)) {
+            if (!std::filesystem::is_directory(status)) {
+                throw IoError(dir.string() + ": cannot create the output directory: " +
+                              (at == dir ? std::string("it is") : at.string() + " is") +
+                              " a file, not a directory");
+            }
+            break;
+        }
+        if (at == at.parent_path()) {
+            break;
+        }
+    }
     std::filesystem::create_directories(dir, error);
     if (error) {
         throw IoError(dir.string() + ": cannot create the output directory: " + error.message());

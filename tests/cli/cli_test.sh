@@ -211,7 +211,16 @@ unwritable_output)
     echo x >file
     expect_exit 3 "$stringbed" run --out file/out
     [[ $(wc -l <stderr) == 1 ]] || fail "expected a one-line message, got: $(cat stderr)"
-    expect_in stderr "file/out"
+    expect_in stderr "file/out: cannot create the output directory: file is a file, not a directory"
+    expect_exit 3 "$stringbed" run --out file
+    expect_in stderr "file: cannot create the output directory: it is a file, not a directory"
+    # A name longer than the file system takes: the path and the reason, not the library's wording.
+    long_name=$(printf 'a%.0s' {1..300})
+    expect_exit 3 "$stringbed" run --out "$long_name"
+    [[ $(wc -l <stderr) == 1 ]] || fail "expected a one-line message, got: $(cat stderr)"
+    expect_in stderr "$long_name"
+    expect_in stderr ": File name too long"
+    ! grep -q "filesystem error" stderr || fail "the library's wording: $(cat stderr)"
     ;;
 
 disk_full_midway)

@@ -34,7 +34,7 @@ int converge_command(const ConvergeArgs& args) {
     try {
         sweeps::write_converge(study, config->name + ": stiffness error against time", out);
     } catch (const std::exception& error) {
-        report_error(error.what());
+        report_error(error_text(error));
         return exit_io;
     }
     std::printf("reference (adaptive, tolerance %g): stiffness %.12g N/mm, %d slipped\n", options.reference_tolerance,

@@ -69,6 +69,20 @@ Table read_table(const std::filesystem::path& path)
 
 enum class Kind { integer, number, text };
 
+/// A decimal integer of any length ("-42", "123456789012345678901234"), in its canonical form:
+/// without a sign for zero and without leading zeros; nullopt for anything else ("1.0", "+1").
+std::optional<std::string> decimal_integer(std::string_view cell)
+{
+    const bool negative = !cell.empty() && cell.front() == '-';
+    std::string_view digits = cell.substr(negative ? 1 : 0);
+    if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+        return std::nullopt;
+    }
+    const std::size_t first = std::min(digits.find_first_not_of('0'), digits.size() - 1);
+    digits.remove_prefix(first);
+    return (negative && digits != "0" ? "-" : "") + std::string(digits);
+}
+
 /// How a column compares: integer when named so or when every non-empty cell of both files is
 /// an integer, number when every non-empty cell is a number, text otherwise.
 Kind kind_of(std::string_view name, const Table& a, std::size_t column_a, const Table& b,
@@ -86,7 +100,7 @@ Kind kind_of(std::string_view name, const Table& a, std::size_t column_a, const 
                 continue;
             }
             any_cell = true;
-            if (!parse_integer(cell)) {
+            if (!decimal_integer(cell)) {
                 all_integers = false;
                 if (!parse_double(cell)) {
                     return false;
@@ -170,16 +184,19 @@ bool cells_equal(const std::string& a, const std::string& b, Kind kind, double r
         return false;
     }
     if (kind == Kind::integer) {
-        const auto x = parse_integer(a);
-        const auto y = parse_integer(b);
+        // Digit by digit: beyond 2^53 (or 64 bits) two integers that differ can read as one double.
+        const auto x = decimal_integer(a);
+        const auto y = decimal_integer(b);
         if (x && y) {
             if (*x == *y) {
                 return true;
             }
-            const double scale = std::max(std::abs(static_cast<double>(*x)),
-                                          std::abs(static_cast<double>(*y)));
-            relative = scientific(std::abs(static_cast<double>(*x) - static_cast<double>(*y)) /
-                                  scale);
+            const auto dx = parse_double(*x);  // nullopt beyond the largest double
+            const auto dy = parse_double(*y);
+            if (dx && dy) {
+                const double scale = std::max(std::abs(*dx), std::abs(*dy));
+                relative = scientific(std::abs(*dx / scale - *dy / scale));
+            }
         }
         return false;
     }

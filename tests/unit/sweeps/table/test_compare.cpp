@@ -123,6 +123,16 @@ TEST_CASE("compare: integer columns compare exactly, whatever the tolerance")
     CHECK(compare_texts("point,slipped\n0,3\n", "point,slipped\n0,4\n", loose).code == compare_different);
     // n holds integers in both files, so it is an integer column too.
     CHECK(compare_texts("point,n\n0,3\n1,7\n", "point,n\n0,4\n1,7\n", loose).code == compare_different);
+    // Beyond 64 bits and beyond what a double tells apart, still digit by digit.
+    CHECK(compare_texts("point,n\n0,123456789012345678901234\n", "point,n\n0,123456789012345678901235\n", loose)
+              .code == compare_different);
+    CHECK(compare_texts("point,n\n0,-18446744073709551617\n", "point,n\n0,-18446744073709551616\n", loose)
+              .code == compare_different);
+    const std::string huge(400, '7');  // beyond the largest double
+    CHECK(compare_texts("point,n\n0," + huge + "\n", "point,n\n0," + huge + "8\n", loose).code == compare_different);
+    CHECK(compare_texts("point,n\n0," + huge + "\n", "point,n\n0,000" + huge + "\n", loose).code == compare_equal);
+    // The same integer written with leading zeros or as -0 is the same integer.
+    CHECK(compare_texts("point,n\n0,007\n1,0\n", "point,n\n0,7\n1,-0\n", loose).code == compare_equal);
     // One cell with a decimal point makes the column a float column.
     CHECK(compare_texts("point,n\n0,3\n1,7.5\n", "point,n\n0,4\n1,7.5\n", loose).code == compare_equal);
 }

@@ -167,12 +167,12 @@ std::string describe(const Topology& t, const Segment& seg) {
 
 void LoadPath::fail_collapsed(const InPlaneState& before, const InPlaneState& after, double shortest, double lambda0,
                               double lambda1, int increment, Result& result) const {
-    // The first segment to reach zero between the two states, and the fraction of the way it does.
+    // The first segment to reach zero between the two states, and the fraction of the way it does
+    // (with u_y at rest the mains keep their lengths and never qualify).
     const Topology& topology = m_assembler.topology();
     double first = std::numeric_limits<double>::infinity();
     size_t which = 0;
     for (size_t k = 0; k < topology.segments.size(); ++k) {
-        if (!m_plan.in_plane_y && topology.segments[k].kind == StringKind::main) continue;
         const double end = m_assembler.current_length_mm(static_cast<int>(k), after);
         if (end > 0.0) continue;
         const double start = m_assembler.current_length_mm(static_cast<int>(k), before);

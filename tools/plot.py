@@ -305,6 +305,30 @@ class Bed:
         if not self.mains or not self.crosses:
             raise PlotError(f"{path}: expected at least one main and one cross")
 
+    def crossings(self):
+        """How many crossings lie inside the frame: a main and a cross that each reach the other."""
+        return sum(1 for x, y0, y1 in self.mains.values() for y, x0, x1 in self.crosses.values()
+                   if y0 < y < y1 and x0 < x < x1)
+
+    def check_counts(self, counts, source):
+        """Refuses a bed file of another scene: its crossings must be one of `counts`, those of
+        `source` ("the points of FILE", "point N of FILE")."""
+        counts = sorted(set(counts))
+        if counts and self.crossings() not in counts:
+            have = " or ".join(str(n) for n in counts)
+            raise PlotError(f"{self.path}: a bed of {self.crossings()} crossings, but {source} "
+                            f"{'have' if source.startswith('the points') else 'has'} {have} (the bed of another scene?)")
+
+    def check_field(self, field, source):
+        """Refuses a bed file whose strings do not pass through the field's crossings."""
+        self.check_counts([len(field.nodes)], source)
+        for (main, cross), node in sorted(field.nodes.items()):
+            x = self.mains.get(main, (math.nan,))[0]
+            y = self.crosses.get(cross, (math.nan,))[0]
+            if not (abs(x - node[0]) <= 1e-6 * max(1.0, abs(x)) and abs(y - node[1]) <= 1e-6 * max(1.0, abs(y))):
+                raise PlotError(f"{self.path}: main {main} and cross {cross} do not cross at ({node[0]:g}, "
+                                f"{node[1]:g}) mm, as in {source} (the bed of another scene?)")
+
     def segments(self):
         """Each string as ((x0, y0), (x1, y1)), mains then crosses."""
         mains = [((p, b), (p, e)) for p, b, e in self.mains.values()]
@@ -398,6 +422,7 @@ class Field:
 
     def __init__(self, directory, point):
         table = read_table(os.path.join(directory, "field.csv"), FIELD_COLUMNS)
+        self.path = table.path
         available = sorted({table.integer(i, "point") for i in range(len(table.rows))})
         if not available:
             raise PlotError(f"{table.path}: no rows")
@@ -522,6 +547,8 @@ def mark_load(ax, field, crossing, three_d=False):
 def cmd_deformed(args):
     field = Field(args.dir, args.point)
     bed = Bed(args.bed) if args.bed else None
+    if bed:
+        bed.check_field(field, f"point {field.point} of {field.path}")
     points = optional_points(args.dir)
     index = row_of_point(points, field.point)
     config = read_manifest_config(args.dir)
@@ -592,6 +619,8 @@ def cmd_deformed(args):
 def cmd_slipmap(args):
     field = Field(args.dir, args.point)
     bed = Bed(args.bed) if args.bed else None
+    if bed:
+        bed.check_field(field, f"point {field.point} of {field.path}")
     points = optional_points(args.dir)
     index = row_of_point(points, field.point)
     config = read_manifest_config(args.dir)
@@ -874,6 +903,9 @@ def cmd_heatmap(args):
         for main, cross in crossings:
             if main not in bed.mains or cross not in bed.crosses:
                 raise PlotError(f"{bed.path}: no main {main} or cross {cross}, loaded in {points.path}")
+        if points.has("crossings"):
+            bed.check_counts([points.integer(i, "crossings") for i in selected if points.rows[i]["crossings"]],
+                             f"the points of {points.path}")
         x_of = {m: p for m, (p, _, _) in bed.mains.items()}
         y_of = {c: p for c, (p, _, _) in bed.crosses.items()}
         unit = "mm"

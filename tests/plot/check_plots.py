@@ -228,8 +228,22 @@ def errors():
         ("an --out that is a folder", ["curves", data("tension"), "--out", out("a-folder.png")], "a-folder.png"),
         ("a dpi beyond matplotlib's image size", ["curves", data("tension"), "--dpi", "100000"], "at most 4000"),
         ("an infinite exaggeration", ["deformed", data("oblique"), "--scale", "inf"], "--scale inf"),
+        ("another scene's bed file", ["heatmap", data("map"), "--bed", data("head", "bed.csv")],
+         "a bed of 300 crossings, but the points of"),
+        ("another scene's bed file for a field", ["slipmap", data("oblique"), "--bed", data("head", "bed.csv")],
+         "has 120"),
+        ("another scene's bed file, same size", ["deformed", data("oblique"), "--bed", out("shifted-bed.csv")],
+         "do not cross at"),
         ("a negative arrow scale", ["slipmap", data("oblique"), "--arrows", "--arrow-scale", "-1"], "--arrow-scale"),
     ]
+    # The oblique scene's bed with every string 1 mm further on: as many crossings, elsewhere.
+    with open(data("oblique", "bed.csv"), encoding="utf-8") as f:
+        header, *rows = f.read().splitlines()
+    with open(out("shifted-bed.csv"), "w", encoding="utf-8") as f:
+        f.write(header + "\n")
+        for row in rows:
+            family, index, position, begin, end = row.split(",")
+            f.write(f"{family},{index},{float(position) + 1.0},{begin},{end}\n")
     with open(out("a-file"), "w", encoding="utf-8") as f:
         f.write("a file, not a folder\n")
     os.makedirs(out("a-folder.png"), exist_ok=True)

@@ -67,6 +67,21 @@ version_and_plan)
     expect_in stdout "points: 4"
     expect_in stdout "scene.mains.tension_N  4 values: 150, 200, 250, 300"
     expect_in stdout "estimated run time:"
+    # The axes in the order of the points' columns: list, zip, grid, outermost first.
+    cat >axes.json <<'JSON'
+{ "name": "axes",
+  "scene": { "bed": { "shape": "rectangle", "mains": 4, "crosses": 4, "main_spacing_mm": 12, "cross_spacing_mm": 12 },
+             "load": { "force_N": 50, "at": { "main": 2, "cross": 2 } } },
+  "sweep": { "grid": [ { "path": "scene.mains.tension_N", "values": [200, 250] } ],
+             "zip": [ { "path": "scene.crosses.tension_N", "values": [200, 210] } ],
+             "list": [ { "scene.friction.mu": 0.1 } ] } }
+JSON
+    expect_exit 0 "$stringbed" plan axes.json
+    [[ $(sed -n '/^axes/,/^points/p' stdout | awk '{print $1}' | tr '\n' ' ') == "axes list zip grid points: " ]] ||
+        fail "axes not listed list, zip, grid: $(cat stdout)"
+    expect_in stdout "list  1 explicit point"
+    ! grep -q "1 explicit points" stdout || fail "plural for one list point"
+    expect_in stdout "point  parameter_hash  scene.friction.mu  scene.crosses.tension_N  scene.mains.tension_N"
     # A point far slower than the calibration waits for (hours): plan gives a lower bound in
     # about 3 s instead of running it.
     expect_exit 0 timeout 30 "$stringbed" plan --set scene.bed.mains=400 --set scene.bed.crosses=400 \

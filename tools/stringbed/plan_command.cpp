@@ -66,15 +66,17 @@ int plan_command(const PlanArgs& args)
     const std::size_t points = expansion.size();
 
     std::cout << "config: " << config->name << " (hash " << config->hash << ") from " << config->source << '\n';
-    std::cout << "axes:\n";
+    // In the order of the product list x zip x grid, outermost first, as the points and their
+    // columns come.
+    std::cout << "axes (outermost first):\n";
     if (config->sweep.grid.empty() && config->sweep.zip.empty() && config->sweep.list.empty()) {
         std::cout << "  (none: one point)\n";
     }
-    print_axes("grid", config->sweep.grid);
-    print_axes("zip ", config->sweep.zip);
     if (!config->sweep.list.empty()) {
-        std::cout << "  list  " << config->sweep.list.size() << " explicit points\n";
+        std::cout << "  list  " << count_of(config->sweep.list.size(), "explicit point") << '\n';
     }
+    print_axes("zip ", config->sweep.zip);
+    print_axes("grid", config->sweep.grid);
     std::cout << "points: " << points << '\n';
 
     const std::size_t shown = std::min<std::size_t>(points, 10);

@@ -100,9 +100,8 @@ bool CsvReader::next(std::vector<std::string>& fields)
     for (;; c = m_in.get()) {
         if (c == traits::eof()) {
             if (in_quotes) {
-                throw std::runtime_error("line " + std::to_string(m_record_line) +
-                                         ": unterminated quoted field (opened on this line, "
-                                         "still open at the end of the input)");
+                throw CsvError(m_record_line,
+                               "unterminated quoted field (opened on this line, still open at the end of the input)");
             }
             fields.push_back(std::move(field));
             return true;

@@ -4,8 +4,10 @@
 /// printed shortest round-trip with std::to_chars, lines ending in LF.
 
 #include <istream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace stringbed::sweeps {
@@ -24,12 +26,21 @@ std::string csv_row(const std::vector<std::string>& fields);
 /// csv_row(fields) appended to `row`, reusing its storage.
 void append_csv_row(std::string& row, const std::vector<std::string>& fields);
 
+/// A malformed record: what() is "line N: REASON"; a caller that knows the file says
+/// "FILE:N: REASON".
+struct CsvError : std::runtime_error {
+    CsvError(long line_number, std::string why)
+        : std::runtime_error("line " + std::to_string(line_number) + ": " + why), line(line_number), reason(std::move(why)) {}
+    long line;
+    std::string reason;
+};
+
 /// Reads RFC 4180 records one at a time (quoted fields may hold commas and line breaks).
 class CsvReader {
 public:
     explicit CsvReader(std::istream& in);
     /// Reads the next record into `fields`. Returns false at the end of the input.
-    /// Throws std::runtime_error naming the line for a malformed record (an unterminated quote).
+    /// Throws CsvError naming the line for a malformed record (an unterminated quote).
     bool next(std::vector<std::string>& fields);
     /// 1-based line on which the last record read started.
     [[nodiscard]] long line() const { return m_record_line; }

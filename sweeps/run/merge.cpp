@@ -50,8 +50,8 @@ private:
             if (!m_reader.next(fields)) {
                 return false;
             }
-        } catch (const std::runtime_error& error) {
-            throw MergeError(m_file.string() + ": " + error.what());
+        } catch (const CsvError& error) {
+            throw MergeError(m_file.string() + ":" + std::to_string(error.line) + ": " + error.reason);
         }
         if (m_reader.last_unterminated()) {
             throw MergeError(m_file.string() + ": line " + std::to_string(m_reader.line()) +

@@ -22,7 +22,7 @@ std::size_t slurm_number(const char* name, bool required, std::size_t fallback)
     if (text == nullptr || *text == '\0') {
         if (required) {
             throw std::invalid_argument(std::string("--shard slurm: ") + name +
-                                        " is not set (run inside a Slurm job array: sbatch --array=0-N)");
+                                        " is not set (run inside a Slurm job array of N tasks: sbatch --array=0-(N-1))");
         }
         return fallback;
     }

@@ -386,10 +386,10 @@ void write_tables(const std::vector<TableSpec>& tables, const std::filesystem::p
     std::vector<std::string> fields;
     try {
         if (!reader.next(fields)) {
-            throw std::runtime_error("is empty; expected a header line");
+            throw std::runtime_error(file + ": is empty; expected a header line");
         }
-    } catch (const std::runtime_error& error) {
-        throw std::runtime_error(file + ": " + error.what());
+    } catch (const CsvError& error) {
+        throw std::runtime_error(file + ":" + std::to_string(error.line) + ": " + error.reason);
     }
     const std::size_t columns = fields.size();
     TableBuilder builder(tables, fields, file);
@@ -398,8 +398,8 @@ void write_tables(const std::vector<TableSpec>& tables, const std::filesystem::p
             if (!reader.next(fields)) {
                 break;
             }
-        } catch (const std::runtime_error& error) {
-            throw std::runtime_error(file + ": " + error.what());
+        } catch (const CsvError& error) {
+            throw std::runtime_error(file + ":" + std::to_string(error.line) + ": " + error.reason);
         }
         const std::string where = file + ":" + std::to_string(reader.line());
         if (fields.size() != columns) {

@@ -22,11 +22,6 @@ namespace {
 constexpr std::array<std::string_view, 6> integer_columns{
     "point", "slipped", "crossings", "increments", "factorizations", "solves"};
 
-/// A file that cannot be read as a table.
-struct Unreadable : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
 struct Table {
     std::vector<std::string> header;
     std::vector<std::vector<std::string>> rows;
@@ -36,33 +31,35 @@ Table read_table(const std::filesystem::path& path)
 {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        throw Unreadable("cannot open " + path.string());
+        throw CompareError("cannot open " + path.string());
     }
     Table table;
     CsvReader reader(in);
     std::vector<std::string> fields;
     try {
         if (!reader.next(table.header)) {
-            throw Unreadable(path.string() + ": empty file, expected a header line");
+            throw CompareError(path.string() + ": empty file, expected a header line");
         }
         std::set<std::string> names;
         for (const auto& name : table.header) {
             if (!names.insert(name).second) {
-                throw Unreadable(path.string() + ":1: column \"" + name + "\" appears twice");
+                throw CompareError(path.string() + ":1: column \"" + name + "\" appears twice");
             }
         }
         while (reader.next(fields)) {
             if (fields.size() != table.header.size()) {
-                throw Unreadable(path.string() + ":" + std::to_string(reader.line()) + ": " +
+                throw CompareError(path.string() + ":" + std::to_string(reader.line()) + ": " +
                                  std::to_string(fields.size()) + " fields, the header has " +
                                  std::to_string(table.header.size()));
             }
             table.rows.push_back(fields);
         }
-    } catch (const Unreadable&) {
+    } catch (const CompareError&) {
         throw;
+    } catch (const CsvError& error) {
+        throw CompareError(path.string() + ":" + std::to_string(error.line) + ": " + error.reason);
     } catch (const std::runtime_error& error) {
-        throw Unreadable(path.string() + ": " + error.what());
+        throw CompareError(path.string() + ": " + error.what());
     }
     return table;
 }
@@ -266,7 +263,7 @@ void check_tolerance_columns(const CompareOptions& options, const std::vector<st
     for (const auto* given : {&options.column_rtol, &options.column_atol}) {
         for (const auto& [column, _] : *given) {
             if (columns.count(column) == 0) {
-                throw Unreadable(std::string(given == &options.column_rtol ? "--rtol " : "--atol ") + column +
+                throw CompareError(std::string(given == &options.column_rtol ? "--rtol " : "--atol ") + column +
                                  "=...: no compared file has a column " + column);
             }
         }
@@ -443,18 +440,18 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
         const bool dir_b = std::filesystem::is_directory(b, error);
         for (const auto& path : {a, b}) {
             if (!std::filesystem::exists(path, error)) {
-                throw Unreadable("no such file or directory: " + path.string());
+                throw CompareError("no such file or directory: " + path.string());
             }
         }
         if (dir_a != dir_b) {
-            throw Unreadable("cannot compare a directory with a file: " + a.string() + " and " +
+            throw CompareError("cannot compare a directory with a file: " + a.string() + " and " +
                              b.string());
         }
         if (dir_a) {
             const auto names_a = csv_files(a);
             const auto names_b = csv_files(b);
             if (names_a.empty() && names_b.empty()) {
-                throw Unreadable("no .csv file in " + a.string() + " or " + b.string());
+                throw CompareError("no .csv file in " + a.string() + " or " + b.string());
             }
             std::vector<std::string> names;
             std::set_union(names_a.begin(), names_a.end(), names_b.begin(), names_b.end(),
@@ -483,10 +480,12 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
             check_tolerance_columns(options, {a, b});
             compare_tables(a.filename().string(), read_table(a), read_table(b), options, report);
         }
-    } catch (const std::exception& error) {
+    } catch (const CompareError&) {
         report.finish_list();
-        out << "error: " << error.what() << '\n';
-        return compare_unreadable;
+        throw;
+    } catch (const std::exception& error) {  // a file-system failure
+        report.finish_list();
+        throw CompareError(error.what());
     }
     report.finish_list();
     const std::string tolerances =

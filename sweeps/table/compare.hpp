@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -31,19 +32,26 @@ struct CompareOptions {
     [[nodiscard]] double atol_of(std::string_view column) const;
 };
 
-/// Exit codes of compare_results (and of `stringbed compare`).
+/// Exit codes of compare_results (and of `stringbed compare`; compare_unreadable for a
+/// CompareError or a bad option).
 inline constexpr int compare_equal = 0;
 inline constexpr int compare_different = 1;
 inline constexpr int compare_unreadable = 2;
 
+/// Input that compare_results cannot read: a missing path, a file against a directory,
+/// malformed CSV, a row with the wrong number of fields, no .csv file in either directory, a
+/// per-column tolerance for a column no file has. what() says where ("FILE:LINE: ...").
+struct CompareError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 /// Compares two CSV files, or two directories (then every *.csv directly inside either; a file
 /// present in only one is a difference). Writes one line per difference, at most
 /// options.max_reported of them, then a count of the rest, then a verdict line starting
-/// "equal:" or "different:". For input that cannot be read (missing path, a file against a
-/// directory, malformed CSV, a row with the wrong number of fields, no .csv file in either
-/// directory) writes a line starting "error:" instead.
+/// "equal:" or "different:". Throws CompareError for input it cannot read, after the
+/// differences found before it (no verdict).
 /// Known limitation: both files of a pair are held in memory while they are compared.
-/// @return compare_equal, compare_different or compare_unreadable
+/// @return compare_equal or compare_different
 int compare_results(const std::filesystem::path& a, const std::filesystem::path& b,
                     const CompareOptions& options, std::ostream& out);
 

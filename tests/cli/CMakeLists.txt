@@ -11,7 +11,8 @@ set(cli_cases
   interrupt_and_resume
   shard_and_merge
   shard_from_slurm
-  bed_of_head_map)
+  bed_of_head_map
+  compare_errors)
 foreach(case IN LISTS cli_cases)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:stringbed>)

@@ -222,6 +222,25 @@ refuse_existing_output)
     expect_in stdout "already complete"
     ;;
 
+compare_errors)
+    # What compare cannot read is an error like any command's: one line on stderr, exit 2, and
+    # stdout keeps the report alone.
+    printf 'point,v\n0,1\n' >good.csv
+    printf 'point,v\n0,"1\n' >quote.csv
+    expect_exit 2 "$stringbed" compare good.csv quote.csv
+    [[ ! -s stdout ]] || fail "an error on stdout: $(cat stdout)"
+    [[ $(wc -l <stderr) == 1 ]] || fail "expected a one-line message, got: $(cat stderr)"
+    expect_in stderr "stringbed: compare: quote.csv:2: unterminated quoted field"
+    expect_exit 2 "$stringbed" compare good.csv "missing"$'\n'"name.csv"
+    [[ $(wc -l <stderr) == 1 ]] || fail "a newline in a path split the message: $(cat stderr)"
+    expect_in stderr 'stringbed: compare: no such file or directory: missing\u000aname.csv'
+    expect_exit 2 "$stringbed" compare good.csv good.csv --rtol abc
+    expect_in stderr "stringbed: --rtol abc: expected X or COLUMN=X with X a number >= 0 (stringbed --help)"
+    [[ ! -s stdout ]] || fail "an error on stdout: $(cat stdout)"
+    expect_exit 0 "$stringbed" compare good.csv good.csv
+    expect_in stdout "equal: 1 file compared"
+    ;;
+
 unwritable_output)
     echo x >file
     expect_exit 3 "$stringbed" run --out file/out
@@ -290,8 +309,13 @@ shard_and_merge)
     for k in 0 1 2; do expect_exit 0 "$stringbed" run long.json --out sharded --shard $k/3 --jobs 1; done
     [[ -s sharded/shard-2-of-3/points.csv && ! -e sharded/points.csv ]] || fail "shards must write into their folders"
     expect_exit 0 "$stringbed" merge sharded
+    expect_in stdout "merged 3 shards into sharded/points.csv: 30 points, 0 failed"
     same_results sharded whole
     [[ -s sharded/summary.csv ]] || fail "merge writes the tables"
+    # One point in three shards: "1 point".
+    for k in 0 1 2; do expect_exit 0 "$stringbed" run --set 'sweep.zip=[{"path": "scene.mains.tension_N", "values": [200]}]' --out one --shard $k/3 --jobs 1; done
+    expect_exit 0 "$stringbed" merge one
+    expect_in stdout "merged 3 shards into one/points.csv: 1 point, 0 failed"
     rm -r sharded/shard-1-of-3
     expect_exit 2 "$stringbed" merge sharded
     expect_in stderr "shard-1-of-3: missing"
@@ -302,7 +326,7 @@ shard_from_slurm)
     [[ $(wc -l <out/shard-1-of-2/points.csv) == 3 ]] || fail "shard 1 of 2 of 4 points has 2 rows"
     env -u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_COUNT "$stringbed" run --out out2 --shard slurm 2>stderr &&
         fail "--shard slurm without Slurm must fail"
-    expect_in stderr "SLURM_ARRAY_TASK_ID is not set"
+    expect_in stderr "SLURM_ARRAY_TASK_ID is not set (run inside a Slurm job array of N tasks: sbatch --array=0-(N-1))"
     ;;
 
 bed_of_head_map)

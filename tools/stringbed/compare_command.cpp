@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include "load.hpp"
 #include "sweeps/table/compare.hpp"
 
 #include <iostream>
@@ -19,10 +20,15 @@ int compare_command(const CompareArgs& args)
             options.set_atol(atol);
         }
     } catch (const std::invalid_argument& error) {
-        std::cout << "error: " << error.what() << '\n';  // as compare_results reports what it cannot read
+        report_error(std::string(error.what()) + " (stringbed --help)");  // as a bad option of any command
         return sweeps::compare_unreadable;
     }
-    return sweeps::compare_results(args.a, args.b, options, std::cout);
+    try {
+        return sweeps::compare_results(args.a, args.b, options, std::cout);
+    } catch (const sweeps::CompareError& error) {
+        report_error(std::string("compare: ") + error.what());
+        return sweeps::compare_unreadable;
+    }
 }
 
 }  // namespace stringbed::cli

@@ -226,9 +226,9 @@ int merge_command(const std::string& dir)
     if (const int code = write_tables_or_report(summary.config, dir); code != exit_ok) {
         return code;
     }
-    std::cout << "merged " << summary.shards << " shards into "
-              << sweeps::one_line((std::filesystem::path(dir) / "points.csv").string()) << ": " << summary.points
-              << " points, " << summary.failures << " failed\n";
+    std::cout << "merged " << count_of(summary.shards, "shard") << " into "
+              << sweeps::one_line((std::filesystem::path(dir) / "points.csv").string()) << ": "
+              << count_of(summary.points, "point") << ", " << summary.failures << " failed\n";
     return summary.failures > 0 ? exit_points_failed : exit_ok;
 }
 

@@ -223,7 +223,7 @@ TEST_CASE("write_tables: malformed points.csv is reported with its line")
 
     points = dir.write("quote.csv", "point,k,status,message,v\n0,a,ok,\"open,1\n");
     message = error_of(tables, points, out);
-    CHECK_MESSAGE(message.find("quote.csv: line 2") != std::string::npos, message);
+    CHECK_MESSAGE(message.find("quote.csv:2: unterminated quoted field") != std::string::npos, message);
 
     points = dir.write("nostatus.csv", "point,k,v\n0,a,1\n");
     message = error_of(tables, points, out);

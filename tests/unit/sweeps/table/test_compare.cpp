@@ -19,15 +19,20 @@ const char* const header =
 
 struct Outcome {
     int code;
-    std::string text;
+    std::string text;   ///< what compare_results wrote
+    std::string error;  ///< the CompareError's message (code compare_unreadable), else empty
 };
 
 Outcome run(const std::filesystem::path& a, const std::filesystem::path& b,
             const CompareOptions& options = {})
 {
     std::ostringstream out;
-    const int code = compare_results(a, b, options, out);
-    return {code, out.str()};
+    try {
+        const int code = compare_results(a, b, options, out);
+        return {code, out.str(), {}};
+    } catch (const CompareError& error) {
+        return {compare_unreadable, out.str(), error.what()};
+    }
 }
 
 Outcome compare_texts(const std::string& a, const std::string& b, const CompareOptions& options = {})
@@ -112,7 +117,8 @@ TEST_CASE("compare: tolerance options, default and per column")
     options.set_rtol("z=0.5");
     outcome = compare_texts(a, b, options);
     CHECK(outcome.code == compare_unreadable);
-    CHECK_MESSAGE(contains(outcome.text, "error: --rtol z=...: no compared file has a column z"), outcome.text);
+    CHECK_MESSAGE(outcome.error == "--rtol z=...: no compared file has a column z", outcome.error);
+    CHECK_MESSAGE(outcome.text.empty(), outcome.text);
 }
 
 TEST_CASE("compare: integer columns compare exactly, whatever the tolerance")
@@ -215,23 +221,26 @@ TEST_CASE("compare: directories compare every shared csv, and a file in one only
     CHECK_MESSAGE(contains(outcome.text, "different: 2 differences in 2 files"), outcome.text);
 }
 
-TEST_CASE("compare: unreadable input gives exit code 2 and an error line")
+TEST_CASE("compare: unreadable input throws a CompareError that says where")
 {
     const ScratchDir dir;
     const auto good = dir.write("good.csv", "point,v\n0,1\n");
-    CHECK(run(good, dir.path() / "missing.csv").code == compare_unreadable);
+    auto outcome = run(good, dir.path() / "missing.csv");
+    CHECK(outcome.code == compare_unreadable);
+    CHECK_MESSAGE(contains(outcome.error, "no such file or directory: "), outcome.error);
     CHECK(run(good, dir.path()).code == compare_unreadable);
 
+    // Both kinds of malformed CSV are located as FILE:LINE.
     const auto quote = dir.write("quote.csv", "point,v\n0,\"1\n");
-    auto outcome = run(good, quote);
+    outcome = run(good, quote);
     CHECK(outcome.code == compare_unreadable);
-    CHECK_MESSAGE(contains(outcome.text, "error: "), outcome.text);
-    CHECK_MESSAGE(contains(outcome.text, "line 2"), outcome.text);
+    CHECK_MESSAGE(contains(outcome.error, "quote.csv:2: unterminated quoted field"), outcome.error);
+    CHECK_MESSAGE(outcome.text.empty(), outcome.text);  // no verdict
 
     const auto ragged = dir.write("ragged.csv", "point,v\n0,1,2\n");
     outcome = run(good, ragged);
     CHECK(outcome.code == compare_unreadable);
-    CHECK_MESSAGE(contains(outcome.text, "ragged.csv:2: 3 fields, the header has 2"), outcome.text);
+    CHECK_MESSAGE(contains(outcome.error, "ragged.csv:2: 3 fields, the header has 2"), outcome.error);
 
     std::filesystem::create_directories(dir.path() / "empty_a");
     std::filesystem::create_directories(dir.path() / "empty_b");

@@ -45,7 +45,13 @@ resolved=$(command -v "$stringbed") || die "stringbed binary '$stringbed' not fo
 STRINGBED=$(realpath "$resolved")
 export STRINGBED  # sbatch passes the environment to the jobs (--export=ALL by default)
 
-max_array=$(scontrol show config 2>/dev/null | sed -n 's/^MaxArraySize *= *\([0-9]*\).*/\1/p')
+# A controller that does not answer (or no scontrol) leaves the limit unchecked, with a warning:
+# sbatch then says itself what is wrong.
+if ! slurm_config=$(scontrol show config 2>/dev/null); then
+    echo "submit.sh: warning: 'scontrol show config' failed; TASKS not checked against MaxArraySize" >&2
+    slurm_config=
+fi
+max_array=$(sed -n 's/^MaxArraySize *= *\([0-9]*\).*/\1/p' <<<"$slurm_config")
 if [ -n "$max_array" ] && [ "$tasks" -gt "$max_array" ]; then
     die "TASKS=$tasks exceeds this cluster's MaxArraySize=$max_array; use fewer, fatter tasks"
 fi

@@ -44,6 +44,11 @@ Range::Range(const json& axis, std::size_t max_values, std::string& error) {
             error = "count 1 gives only `from`; use count >= 2, or to = from";
             return;
         }
+        if (count > 1 && m_from == m_to) {
+            error = "from = to gives " + std::to_string(count) + " equal values, the same point " +
+                    std::to_string(count) + " times; use count 1, or to != from";
+            return;
+        }
         if (static_cast<std::uint64_t>(count) > max_values) {
             m_size = max_values + 1;
             return;

@@ -100,6 +100,20 @@ void reopen_unfinished(const fs::path& dir)
     }
 }
 
+/// The files a run of `config` writes into its directory besides points.csv and manifest.json:
+/// field.csv and curve.csv, and for a whole run summary.csv and the config's tables.
+std::vector<std::string> result_names(const Config& config, bool shard)
+{
+    std::vector<std::string> names{field_name, curve_name};
+    if (!shard) {
+        names.emplace_back("summary.csv");
+        for (const TableSpec& table : config.tables) {
+            names.push_back(table.name + ".csv");
+        }
+    }
+    return names;
+}
+
 /// Whether one of the shard's first `kept` points asks for a field (or, with `field` false, a
 /// curve): a point whose scene builds, with output.field (output.curve) set.
 bool kept_point_requests(const Expansion& expansion, const Shard& shard, std::size_t kept, bool field)
@@ -350,8 +364,46 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
                            (finished ? " already holds a finished run; choose a new --out"
                                      : " holds an interrupted run; continue it with --resume or choose a new --out"));
     }
+    // A shard's folder is continued as that shard (into --out, where merge looks for it): as a
+    // whole run it would keep a shard's rows for the sweep's or finish with a third of them.
+    const fs::path dir_itself = (dir / "").parent_path();  // without a trailing separator
+    if (Shard named; !options.shard && parse_shard_dir_name(dir_itself.filename().string(), named) &&
+        (finished || partial || loose)) {
+        const fs::path parent = dir_itself.has_parent_path() ? dir_itself.parent_path() : fs::path(".");
+        throw OutputExists(dir.string() + " is the folder of shard " + std::to_string(named.index) + "/" +
+                           std::to_string(named.count) + "; continue it with --shard " +
+                           std::to_string(named.index) + "/" + std::to_string(named.count) + " --out " +
+                           parent.string());
+    }
+    // Without a run there, a file under a name the run writes is someone else's: the run would
+    // overwrite it, or leave it beside its results as if it were one of them.
+    if (!finished && !partial && !loose) {
+        for (const std::string& name : result_names(config, options.shard.has_value())) {
+            if (fs::exists(dir / name)) {
+                throw OutputExists((dir / name).string() +
+                                   ": the run writes a file of this name, but the folder holds no run; move the "
+                                   "file away or choose a new --out");
+            }
+        }
+    }
     if (options.resume && finished) {
-        const Manifest manifest = read_manifest(dir / manifest_name);
+        Manifest manifest;
+        try {
+            manifest = read_manifest(dir / manifest_name);
+        } catch (const std::runtime_error& error) {
+            throw OutputExists(std::string(error.what()) + "; choose a new --out");
+        }
+        if (manifest.shard != options.shard) {
+            throw OutputExists(dir.string() + " holds a finished run of " +
+                               (manifest.shard ? "shard " + std::to_string(manifest.shard->index) + "/" +
+                                                     std::to_string(manifest.shard->count)
+                                               : std::string("the whole sweep")) +
+                               ", not of " +
+                               (options.shard ? "shard " + std::to_string(options.shard->index) + "/" +
+                                                    std::to_string(options.shard->count)
+                                              : std::string("the whole sweep")) +
+                               "; choose a new --out");
+        }
         if (manifest.config_hash != config.hash) {
             throw OutputExists(dir.string() + " holds a finished run of another config (hash " +
                                manifest.config_hash + ", this config " + config.hash +
@@ -393,7 +445,7 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     };
 
     create_output_directory(dir);
-    if (options.resume) {
+    if (options.resume && (partial || loose)) {
         reopen_unfinished(dir);
     }
 

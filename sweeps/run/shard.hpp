@@ -24,6 +24,8 @@ struct Shard {
     [[nodiscard]] std::size_t point(std::size_t j) const { return index + j * count; }
     /// "shard-K-of-N": the shard's folder inside the run's output directory.
     [[nodiscard]] std::string dir_name() const;
+
+    friend bool operator==(const Shard&, const Shard&) = default;
 };
 
 /// Parses "K/N". Throws std::invalid_argument with a one-line message (expects 0 <= K < N).

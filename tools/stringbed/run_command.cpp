@@ -177,9 +177,9 @@ int run_command(const RunArgs& args)
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     if (summary.interrupted) {
-        std::cerr << "stringbed: interrupted after " << summary.points << " points; the rows so far are in "
-                  << sweeps::partial_path(summary.dir, "points.csv").string() << "\n"
-                  << "stringbed: continue with: " << resume_hint(args.command_line, options.out_dir) << '\n';
+        report_error("interrupted after " + count_of(summary.points, "point") + "; the rows so far are in " +
+                     sweeps::partial_path(summary.dir, "points.csv").string());
+        std::cerr << "stringbed: continue with: " << resume_hint(args.command_line, options.out_dir) << '\n';
         return exit_interrupted;
     }
     if (!summary.tables_error.empty()) {

@@ -84,6 +84,10 @@ TEST_CASE("malformed ranges say why") {
     CHECK(error_of(R"({"from": 0, "to": 1, "step": -1})").find("leads away") != std::string::npos);
     CHECK(error_of(R"({"from": 0, "to": 1, "count": 1})").find("count 1") != std::string::npos);
     CHECK(error_of(R"({"from": 0, "to": 1, "count": 0})") == "count must be >= 1");
+    // The same value three times: one point run three times, and counted so in the tables.
+    CHECK(error_of(R"({"from": 2, "to": 2, "count": 3})") ==
+          "from = to gives 3 equal values, the same point 3 times; use count 1, or to != from");
+    CHECK(error_of(R"({"from": 2, "to": 2, "count": 1})").empty());
 }
 
 TEST_CASE("range_size counts without making the values, and stops at the limit") {

@@ -247,3 +247,75 @@ TEST_CASE("resume keeps only the rows that match the expansion")
         check_same_results(whole.path(), dir / "new");
     }
 }
+
+TEST_CASE("a file under a result's name in a folder without a run is refused, with or without resume")
+{
+    const Config config = small_config();
+    for (const char* name : {"field.csv", "curve.csv", "summary.csv"}) {
+        for (const bool resume : {false, true}) {
+            CAPTURE(name);
+            CAPTURE(resume);
+            ScratchDir dir;
+            write(dir / name, "my own notes\n");
+            try {
+                sweep_into(config, dir.path(), 2, resume);
+                FAIL("expected OutputExists");
+            } catch (const OutputExists& error) {
+                CHECK(std::string(error.what()).find(name) != std::string::npos);
+            }
+            CHECK(read_text(dir / name) == "my own notes\n");  // neither taken over nor removed
+            CHECK_FALSE(fs::exists(dir / "points.csv"));
+            CHECK_FALSE(fs::exists(partial_path(dir.path(), "points.csv")));
+        }
+    }
+}
+
+TEST_CASE("a shard's folder resumes as that shard only")
+{
+    const Config config = small_config();
+    ScratchDir dir;
+    RunOptions shard;
+    shard.out_dir = dir.path();
+    shard.jobs = 2;
+    shard.shard = Shard{0, 3};
+    run_sweep(config, shard);
+    const fs::path folder = dir / "shard-0-of-3";
+    const std::string before = read_text(folder / "points.csv");
+    // As a whole run: its third of the points would pass for the sweep.
+    try {
+        sweep_into(config, folder, 2, true);
+        FAIL("expected OutputExists");
+    } catch (const OutputExists& error) {
+        CHECK(std::string(error.what()).find("--shard 0/3 --out " + dir.path().string()) != std::string::npos);
+    }
+    // An interrupted one too: it would run every point into the shard's folder.
+    fs::rename(folder / "points.csv", partial_path(folder, "points.csv"));
+    fs::remove(folder / "manifest.json");
+    CHECK_THROWS_AS(sweep_into(config, folder, 2, true), OutputExists);
+    CHECK(read_text(partial_path(folder, "points.csv")) == before);
+    // As the shard it is, it finishes.
+    shard.resume = true;
+    CHECK(run_sweep(config, shard).points == 6);
+    CHECK(read_text(folder / "points.csv") == before);
+    // A finished shard moved elsewhere is not the whole sweep either.
+    ScratchDir moved;
+    fs::rename(folder, moved / "renamed");
+    try {
+        sweep_into(config, moved / "renamed", 2, true);
+        FAIL("expected OutputExists");
+    } catch (const OutputExists& error) {
+        CHECK(std::string(error.what()).find("finished run of shard 0/3, not of the whole sweep") != std::string::npos);
+    }
+}
+
+TEST_CASE("a manifest that cannot be read makes the folder unusable, not unwritable")
+{
+    ScratchDir dir;
+    write(dir / "manifest.json", "");
+    try {
+        sweep_into(small_config(), dir.path(), 2, true);
+        FAIL("expected OutputExists");
+    } catch (const OutputExists& error) {
+        CHECK(std::string(error.what()).find("manifest.json:1:1: not a stringbed manifest") != std::string::npos);
+    }
+}

@@ -9,6 +9,7 @@
 #include "../io/row.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <array>
 #include <deque>
 #include <fstream>
@@ -179,14 +180,16 @@ private:
     std::vector<std::string> m_names;  // their final names
 };
 
-/// field.csv or curve.csv: each point's rows come from the shard that owns the point.
-void merge_rows(const fs::path& dir, const std::vector<ShardDir>& shards, const char* name,
-                const std::vector<std::string>& header, std::size_t total, Staged& staged)
+/// field.csv or curve.csv: each point's rows come from the shard that owns the point. Returns
+/// how many rows each point has (all zero when no shard has the file).
+std::vector<std::uint32_t> merge_rows(const fs::path& dir, const std::vector<ShardDir>& shards, const char* name,
+                                      const std::vector<std::string>& header, std::size_t total, Staged& staged)
 {
+    std::vector<std::uint32_t> rows_of(total, 0);
     const bool any = std::any_of(shards.begin(), shards.end(),
                                  [&](const ShardDir& s) { return fs::exists(s.path / name); });
     if (!any) {
-        return;
+        return rows_of;
     }
     std::vector<std::unique_ptr<ShardReader>> readers;
     for (const ShardDir& s : shards) {
@@ -212,6 +215,7 @@ void merge_rows(const fs::path& dir, const std::vector<ShardDir>& shards, const 
                 break;
             }
             out.append(csv_row(reader->row()));
+            ++rows_of[point];
             reader->advance();
         }
     }
@@ -221,6 +225,7 @@ void merge_rows(const fs::path& dir, const std::vector<ShardDir>& shards, const 
                              ": rows beyond the sweep's points");
         }
     }
+    return rows_of;
 }
 
 /// Whether `status` is one a run writes in points.csv: a Status's name, or "error" for a point
@@ -356,8 +361,11 @@ MergeSummary merge_shards(const fs::path& dir)
     create_output_directory(dir);
 
     Staged staged;
-    merge_rows(dir, shards, "field.csv", header_of(field_columns), total, staged);
-    merge_rows(dir, shards, "curve.csv", header_of(curve_columns), total, staged);
+    const std::vector<std::uint32_t> field_rows = merge_rows(dir, shards, "field.csv", header_of(field_columns), total, staged);
+    const std::vector<std::uint32_t> curve_rows = merge_rows(dir, shards, "curve.csv", header_of(curve_columns), total, staged);
+    const std::size_t crossings_column =
+        static_cast<std::size_t>(std::find(header.begin(), header.end(), "crossings") - header.begin());
+    Expansion::Point scene;
 
     std::vector<std::unique_ptr<ShardReader>> readers;
     for (const ShardDir& s : shards) {
@@ -387,6 +395,28 @@ MergeSummary merge_shards(const fs::path& dir)
         if (!is_run_status(row[status_column])) {
             throw MergeError(where + ": point " + std::to_string(point) + " has status \"" + row[status_column] +
                              "\", not one a run writes");
+        }
+        if (row[status_column] == "ok") {
+            // A shard that finished wrote every field and curve row its ok points ask for (its
+            // checked scene, defaults filled, says which): one field row per crossing, at least one
+            // curve row. Fewer means a file lost or cut since.
+            expansion.point_into(point, scene);
+            const nlohmann::json& output = scene.scene.at("output");
+            std::size_t crossings = 0;
+            (void)parse_index(row[crossings_column], crossings);
+            const ShardDir& shard = shards[point % n];
+            const auto lost = [&](const char* name, std::uint32_t has, const std::string& wants) {
+                throw MergeError((shard.path / name).string() + ": point " + std::to_string(point) + " has " +
+                                 std::to_string(has) + " rows, its scene asks for " + wants +
+                                 " (a file lost or cut since the shard finished); run that shard again into an "
+                                 "empty folder");
+            };
+            if (output.value("field", false) && field_rows[point] != crossings) {
+                lost("field.csv", field_rows[point], "one per crossing (" + std::to_string(crossings) + ")");
+            }
+            if (output.value("curve", false) && curve_rows[point] == 0) {
+                lost("curve.csv", 0, "its load curve");
+            }
         }
         out.append(csv_row(row));
         summary.failures += row[status_column] == "ok" ? 0 : 1;

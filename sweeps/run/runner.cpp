@@ -140,6 +140,64 @@ bool kept_point_requests(const Expansion& expansion, const Shard& shard, std::si
     return false;
 }
 
+/// How many of the leading `points` (the rows --resume would keep, in order) have all of their
+/// field and curve rows in the partial files. A point writes them when it is ok and its scene
+/// asks: one field row per crossing, at least one curve row. An uninterrupted run leaves them all
+/// (they are written before their point's row); a partial file lost or cut short does not, and
+/// the points from the first without its rows on are computed again.
+struct KeptRow {
+    std::size_t point;
+    bool ok;
+    std::size_t crossings;
+};
+std::size_t rows_with_outputs(const fs::path& dir, const Expansion& expansion, const Shard& shard,
+                              const std::vector<KeptRow>& points)
+{
+    if (points.empty()) {
+        return 0;
+    }
+    const std::size_t last = points.back().point;
+    // Rows per point in each partial file, over its prefix through the last kept point.
+    auto rows_per_point = [&](const char* name, const std::vector<std::string>& header) {
+        std::map<std::size_t, std::size_t> rows;
+        if (!fs::exists(partial_path(dir, name))) {
+            return rows;
+        }
+        std::size_t previous = 0;
+        (void)scan_prefix(partial_path(dir, name), header, [&](const std::vector<std::string>& row) {
+            std::size_t point = 0;
+            if (row.size() != header.size() || !parse_index(row[0], point) || point > last || point < previous ||
+                !shard.owns(point)) {
+                return false;
+            }
+            previous = point;
+            ++rows[point];
+            return true;
+        });
+        return rows;
+    };
+    const auto field = rows_per_point(field_name, header_of(field_columns));
+    const auto curve = rows_per_point(curve_name, header_of(curve_columns));
+    Expansion::Point scene;
+    for (std::size_t j = 0; j < points.size(); ++j) {
+        if (!points[j].ok) {
+            continue;  // a failed point writes neither
+        }
+        expansion.point_into(points[j].point, scene);
+        // An ok point's scene was built: its checked document, every default filled, says what it asks.
+        const nlohmann::json& output = scene.scene.at("output");
+        const auto has = [&](const std::map<std::size_t, std::size_t>& rows) {
+            const auto it = rows.find(points[j].point);
+            return it == rows.end() ? std::size_t{0} : it->second;
+        };
+        if ((output.value("field", false) && has(field) != points[j].crossings) ||
+            (output.value("curve", false) && has(curve) == 0)) {
+            return j;
+        }
+    }
+    return points.size();
+}
+
 /// A lazily created output file (field.csv, curve.csv): created with its header by the first
 /// point that asks for it.
 struct LazyFile {
@@ -455,12 +513,29 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     std::size_t next_row = 0;  // the shard's next row to dispatch
 
     if (options.resume && fs::exists(partial_path(dir, points_name))) {
+        // The rows that are exactly what this config writes there, each the next point of the
+        // run; kept as far as the field and curve rows of their points are all there too.
+        const std::size_t crossings_column = column_of(header, "crossings");
+        std::vector<KeptRow> matching;
+        auto matches = [&](const std::vector<std::string>& row, std::size_t kept) {
+            std::size_t point = 0;
+            return kept < count && row.size() == header.size() && parse_index(row[0], point) &&
+                   point == shard.point(kept) && row[1] == expansion.parameter_hash(point);
+        };
+        (void)scan_prefix(partial_path(dir, points_name), header, [&](const std::vector<std::string>& row) {
+            if (!matches(row, matching.size())) {
+                return false;
+            }
+            std::size_t crossings = 0;
+            (void)parse_index(row[crossings_column], crossings);
+            matching.push_back({shard.point(matching.size()), row[status_column] == "ok", crossings});
+            return true;
+        });
+        const std::size_t whole = rows_with_outputs(dir, expansion, shard, matching);
         std::size_t kept = 0;
         const PrefixScan scan = scan_prefix(
             partial_path(dir, points_name), header, [&](const std::vector<std::string>& row) {
-                std::size_t point = 0;
-                if (kept >= count || row.size() != header.size() || !parse_index(row[0], point) ||
-                    point != shard.point(kept) || row[1] != expansion.parameter_hash(point)) {
+                if (kept >= whole || !matches(row, kept)) {
                     return false;
                 }
                 ++kept;
@@ -473,8 +548,8 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
         if (!scan.header_ok) {
             points.append(csv_row(header));
         }
-        // Field and curve rows are written before their point's row, so every kept point has
-        // all of its rows; anything after the last kept point goes.
+        // Every kept point has all of its field and curve rows (rows_with_outputs); anything
+        // after the last kept point goes.
         const bool any_kept = next_row > 0;
         const std::size_t last_kept = any_kept ? shard.point(next_row - 1) : 0;
         for (LazyFile* lazy : {&field, &curve}) {

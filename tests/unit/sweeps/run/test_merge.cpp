@@ -308,6 +308,31 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
         ScratchDir dir;
         CHECK(merge_error(dir.path()).find("no shard-K-of-N folders") != std::string::npos);
     }
+    SUBCASE("a finished shard's field.csv lost, or its curve.csv cut, since")
+    {
+        // Every point of the config asks for a field and a curve; point 1 (shard 1's first) is ok.
+        ScratchDir dir;
+        run_shard(config, dir.path(), 0, 2);
+        run_shard(config, dir.path(), 1, 2);
+        REQUIRE(read_records(dir / "shard-1-of-2" / "points.csv")[1][0] == "1");
+        const fs::path field = dir / "shard-1-of-2" / "field.csv";
+        const std::string text = read_text(field);
+        fs::remove(field);
+        CHECK(merge_error(dir.path()).find("shard-1-of-2/field.csv: point 1 has 0 rows, its scene asks for one per "
+                                           "crossing (64)") != std::string::npos);
+        CHECK(only_shards(dir.path()));
+        // Cut after a line break inside point 1's rows.
+        std::ofstream(field, std::ios::binary) << text.substr(0, text.find('\n', text.size() / 8) + 1);
+        CHECK(merge_error(dir.path()).find("field.csv: point 1 has ") != std::string::npos);
+        std::ofstream(field, std::ios::binary) << text;
+        const fs::path curve = dir / "shard-0-of-2" / "curve.csv";
+        const std::string curve_text = read_text(curve);
+        std::ofstream(curve, std::ios::binary) << curve_text.substr(0, curve_text.find('\n') + 1);  // the header
+        CHECK(merge_error(dir.path()).find("shard-0-of-2/curve.csv: point 0 has 0 rows, its scene asks for its load "
+                                           "curve") != std::string::npos);
+        std::ofstream(curve, std::ios::binary) << curve_text;
+        CHECK(merge_error(dir.path()) == "no error");
+    }
 }
 
 TEST_CASE("a shard writes into its own folder and resumes there")

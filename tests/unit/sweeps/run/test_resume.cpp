@@ -7,7 +7,10 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <optional>
+#include <vector>
 
 using namespace stringbed;
 using namespace stringbed::sweeps;
@@ -136,6 +139,65 @@ TEST_CASE("resume from a truncated partial with a torn last line")
     }
 }
 
+TEST_CASE("resume computes again the kept points whose field or curve rows were lost")
+{
+    const Config config = small_config();
+    ScratchDir whole;
+    sweep_into(config, whole.path(), 2);
+    const std::string points = read_text(whole / "points.csv");
+    const std::string field = read_text(whole / "field.csv");
+    const std::string curve = read_text(whole / "curve.csv");
+    const auto records = read_records(whole / "points.csv");
+    const auto status = static_cast<std::size_t>(
+        std::find(records.front().begin(), records.front().end(), "status") - records.front().begin());
+    REQUIRE(status < records.front().size());
+    // The row of the first ok point after `point` (every point asks for a field and a curve; a
+    // failed one writes neither).
+    auto first_ok_after = [&](long point) {
+        for (std::size_t j = 0; j + 1 < records.size(); ++j)
+            if (static_cast<long>(j) > point && records[j + 1][status] == "ok") return j;
+        return records.size() - 1;
+    };
+
+    // points.csv through point 7; then field.csv lost, or cut after point 3 (at a line break,
+    // as a file system may leave it), or in the middle of a point's rows; or curve.csv lost.
+    struct Loss {
+        std::string what;
+        std::optional<std::string> field, curve;
+        std::size_t kept;
+    };
+    // A line break halfway through the field rows of the first ok point after point 3.
+    const std::size_t cut_point = first_ok_after(3);
+    const std::size_t begin = cut_after_point(field, cut_point - 1, 0).size();
+    const std::size_t end = cut_after_point(field, cut_point, 0).size();
+    REQUIRE(end > begin);
+    const std::size_t halfway = field.find('\n', begin + (end - begin) / 2) + 1;
+    REQUIRE(halfway < end);
+    const std::vector<Loss> losses{
+        {"field lost", std::nullopt, cut_after_point(curve, 7, 0), first_ok_after(-1)},
+        {"field cut after point 3", cut_after_point(field, 3, 0), cut_after_point(curve, 7, 0), first_ok_after(3)},
+        {"field cut inside a point's rows", field.substr(0, halfway), cut_after_point(curve, 7, 0), cut_point},
+        {"curve lost", cut_after_point(field, 7, 0), std::nullopt, first_ok_after(-1)},
+    };
+    for (const Loss& loss : losses) {
+        CAPTURE(loss.what);
+        ScratchDir dir;
+        write(partial_path(dir.path(), "points.csv"), cut(points, 8, 0));
+        if (loss.field) write(partial_path(dir.path(), "field.csv"), *loss.field);
+        if (loss.curve) write(partial_path(dir.path(), "curve.csv"), *loss.curve);
+        int calls = 0;
+        RunOptions options;
+        options.out_dir = dir.path();
+        options.jobs = 1;
+        options.resume = true;
+        options.simulate = [&](const Scene& scene) { ++calls; return simulate(scene); };
+        const RunSummary resumed = run_sweep(config, options);
+        CHECK(resumed.resumed_points == std::min<std::size_t>(loss.kept, 8));
+        CHECK(static_cast<std::size_t>(calls) == 18 - resumed.resumed_points);
+        check_same_results(whole.path(), dir.path());
+    }
+}
+
 TEST_CASE("resume keeps only the rows that match the expansion")
 {
     const Config config = small_config();
@@ -151,6 +213,8 @@ TEST_CASE("resume keeps only the rows that match the expansion")
         const std::string hash = expansion.parameter_hash(4);
         partial.replace(partial.find(hash), hash.size(), "0000000000000000");
         write(partial_path(dir.path(), "points.csv"), partial);
+        write(partial_path(dir.path(), "field.csv"), cut_after_point(read_text(whole / "field.csv"), 9, 0));
+        write(partial_path(dir.path(), "curve.csv"), cut_after_point(read_text(whole / "curve.csv"), 9, 0));
         const RunSummary resumed = sweep_into(config, dir.path(), 2, true);
         CHECK(resumed.resumed_points == 4);
         CHECK(without_timings(dir / "points.csv") == without_timings(whole / "points.csv"));

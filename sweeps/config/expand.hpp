@@ -53,6 +53,16 @@ public:
         nlohmann::json scene;
         std::string parameter_hash;
         std::uint64_t made_by = 0;  ///< the id of the Expansion whose scene `scene` holds; 0: none
+
+        /// Whether the scene sets output.`key` ("field", "curve") true: for a point whose
+        /// scene builds, whether its results include that output.
+        [[nodiscard]] bool asks_for(const char* key) const
+        {
+            const auto output = scene.find("output");
+            if (output == scene.end() || !output->is_object()) return false;
+            const auto value = output->find(key);
+            return value != output->end() && *value == true;
+        }
     };
     /// Throws std::out_of_range when index >= size().
     [[nodiscard]] Point point(std::size_t index) const;

@@ -401,7 +401,6 @@ MergeSummary merge_shards(const fs::path& dir)
             // checked scene, defaults filled, says which): one field row per crossing, at least one
             // curve row. Fewer means a file lost or cut since.
             expansion.point_into(point, scene);
-            const nlohmann::json& output = scene.scene.at("output");
             std::size_t crossings = 0;
             (void)parse_index(row[crossings_column], crossings);
             const ShardDir& shard = shards[point % n];
@@ -411,10 +410,10 @@ MergeSummary merge_shards(const fs::path& dir)
                                  " (a file lost or cut since the shard finished); run that shard again into an "
                                  "empty folder");
             };
-            if (output.value("field", false) && field_rows[point] != crossings) {
+            if (scene.asks_for("field") && field_rows[point] != crossings) {
                 lost("field.csv", field_rows[point], "one per crossing (" + std::to_string(crossings) + ")");
             }
-            if (output.value("curve", false) && curve_rows[point] == 0) {
+            if (scene.asks_for("curve") && curve_rows[point] == 0) {
                 lost("curve.csv", 0, "its load curve");
             }
         }

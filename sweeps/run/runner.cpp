@@ -183,15 +183,13 @@ std::size_t rows_with_outputs(const fs::path& dir, const Expansion& expansion, c
         if (!points[j].ok) {
             continue;  // a failed point writes neither
         }
-        expansion.point_into(points[j].point, scene);
-        // An ok point's scene was built: its checked document, every default filled, says what it asks.
-        const nlohmann::json& output = scene.scene.at("output");
+        expansion.point_into(points[j].point, scene);  // an ok point's scene was built
         const auto has = [&](const std::map<std::size_t, std::size_t>& rows) {
             const auto it = rows.find(points[j].point);
             return it == rows.end() ? std::size_t{0} : it->second;
         };
-        if ((output.value("field", false) && has(field) != points[j].crossings) ||
-            (output.value("curve", false) && has(curve) == 0)) {
+        if ((scene.asks_for("field") && has(field) != points[j].crossings) ||
+            (scene.asks_for("curve") && has(curve) == 0)) {
             return j;
         }
     }

@@ -6,7 +6,7 @@
 
 namespace stringbed {
 
-std::optional<Crossing> nearest_crossing(const Topology& topology, double x_mm, double y_mm) {
+std::optional<Crossing> nearest_crossing(const Topology& topology, double x_mm, double y_mm, CrossTie cross_tie) {
     std::optional<Crossing> best;
     double best_distance = std::numeric_limits<double>::infinity();
     for (int v = 0; v < topology.node_count(); ++v) {
@@ -14,10 +14,11 @@ std::optional<Crossing> nearest_crossing(const Topology& topology, double x_mm, 
         const double d = std::hypot(topology.node_x_mm[k] - x_mm, topology.node_y_mm[k] - y_mm);
         const Crossing c = topology.nodes[k];
         const bool closer = d < best_distance - tie_tolerance_mm;
-        const bool tie_lower =
+        const bool preferred =
             best && !closer && d <= best_distance + tie_tolerance_mm &&
-            (c.main < best->main || (c.main == best->main && c.cross < best->cross));
-        if (!closer && !tie_lower) continue;
+            (c.main < best->main ||
+             (c.main == best->main && (cross_tie == CrossTie::lower ? c.cross < best->cross : c.cross > best->cross)));
+        if (!closer && !preferred) continue;
         // A tie keeps the first distance found, so a chain of near-ties cannot drift.
         if (closer) best_distance = d;
         best = c;
@@ -25,8 +26,8 @@ std::optional<Crossing> nearest_crossing(const Topology& topology, double x_mm, 
     return best;
 }
 
-std::optional<Crossing> nearest_crossing(const BedGeometry& bed, double x_mm, double y_mm) {
-    return nearest_crossing(build_topology(bed), x_mm, y_mm);
+std::optional<Crossing> nearest_crossing(const BedGeometry& bed, double x_mm, double y_mm, CrossTie cross_tie) {
+    return nearest_crossing(build_topology(bed), x_mm, y_mm, cross_tie);
 }
 
 std::optional<NamedPosition> parse_named_position(std::string_view name) {
@@ -69,7 +70,8 @@ BedPoint named_point(const BedGeometry& bed, NamedPosition position) {
 std::optional<Crossing> named_crossing(const BedGeometry& bed, NamedPosition position) {
     if (bed.mains.empty() || bed.crosses.empty()) return std::nullopt;
     const BedPoint p = named_point(bed, position);
-    return nearest_crossing(bed, p.x_mm, p.y_mm);
+    // Towards the centre: bottom mirrors top's lower-cross tie.
+    return nearest_crossing(bed, p.x_mm, p.y_mm, position == NamedPosition::bottom ? CrossTie::higher : CrossTie::lower);
 }
 
 }  // namespace stringbed

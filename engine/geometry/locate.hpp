@@ -14,13 +14,19 @@ namespace stringbed {
 /// distances from the centre up to rounding; without it the tie would be broken by rounding.
 inline constexpr double tie_tolerance_mm = 1e-9;
 
+/// Which of two crosses at the same distance a tie goes to (after the lower main).
+enum class CrossTie { lower, higher };
+
 /// The crossing whose node is nearest (x_mm, y_mm) in the plane of the bed. Ties (distances
-/// within tie_tolerance_mm) go to the lower main, then the lower cross.
+/// within tie_tolerance_mm) go to the lower main, then the lower cross (the higher one with
+/// CrossTie::higher).
 /// @return std::nullopt when the topology has no node or the point is not finite
-std::optional<Crossing> nearest_crossing(const Topology& topology, double x_mm, double y_mm);
+std::optional<Crossing> nearest_crossing(const Topology& topology, double x_mm, double y_mm,
+                                         CrossTie cross_tie = CrossTie::lower);
 
 /// The same on the topology of a bed.
-std::optional<Crossing> nearest_crossing(const BedGeometry& bed, double x_mm, double y_mm);
+std::optional<Crossing> nearest_crossing(const BedGeometry& bed, double x_mm, double y_mm,
+                                         CrossTie cross_tie = CrossTie::lower);
 
 enum class NamedPosition {
     centre,  ///< the crossing nearest the geometric centre
@@ -55,7 +61,9 @@ BedPoint named_point(const BedGeometry& bed, NamedPosition position);
 
 /// nearest_crossing(bed, named_point(bed, position)): on a bed with an even number of mains
 /// "centre", "top" and "bottom" fall on the left one of the two central mains; with an even
-/// number of crosses "centre" falls on the lower of the two central crosses.
+/// number of crosses "centre" falls on the lower of the two central crosses. A tie between two
+/// crosses goes towards the centre: for "top" to the lower, for "bottom" to the higher, so that
+/// the two stay mirror images about the centre when the point falls midway between crosses.
 std::optional<Crossing> named_crossing(const BedGeometry& bed, NamedPosition position);
 
 }  // namespace stringbed

@@ -99,3 +99,18 @@ TEST_CASE("top and bottom: half the half length from the centre on the centre li
     CHECK(*named_crossing(head, NamedPosition::top) == Crossing{9, 16});
     CHECK(*named_crossing(head, NamedPosition::bottom) == Crossing{9, 4});
 }
+
+TEST_CASE("top and bottom midway between two crosses stay mirror images") {
+    // 20 crosses 12 mm apart, 30 mm margins: y extent 288 mm, centre 144, top at 216 and bottom
+    // at 72, each exactly midway between two crosses (cross k at 18 + 12 k). A tie towards the
+    // centre gives crosses 16 and 5, mirror images in a bed of 20 (16 + 5 = 21); the lower cross
+    // at both would give 16 and 4, one of them 12 mm further out.
+    const BedGeometry bed = rectangle_bed(17, 20, 12.0, 12.0, 12.0, 30.0);
+    CHECK(named_point(bed, NamedPosition::top).y_mm == 216.0);
+    CHECK(named_point(bed, NamedPosition::bottom).y_mm == 72.0);
+    CHECK(*named_crossing(bed, NamedPosition::top) == Crossing{9, 16});
+    CHECK(*named_crossing(bed, NamedPosition::bottom) == Crossing{9, 5});
+    // The plain nearest crossing keeps its documented tie rule, and can be asked for the other.
+    CHECK(*nearest_crossing(bed, 108.0, 72.0) == Crossing{9, 4});
+    CHECK(*nearest_crossing(bed, 108.0, 72.0, CrossTie::higher) == Crossing{9, 5});
+}

@@ -90,6 +90,9 @@ JSON
     expect_in stdout "calibration: 0 points done; point 0 still running after 3 s"
     expect_in stdout "estimated run time: more than"
     expect_exit 2 "$stringbed"
+    # A count beyond 64 bits is refused as such, not read as the largest one.
+    expect_exit 2 "$stringbed" bed --point 99999999999999999999
+    expect_in stderr "stringbed: --point: expected a count of at most 18446744073709551615, got '99999999999999999999'"
     expect_exit 2 "$stringbed" run --jobs 0
     [[ $(wc -l <"$work/stderr") == 1 ]] || fail "a bad option is one line of stderr"
     expect_in stderr "stringbed: --jobs: expected a number of threads from 1 to 4096, got '0'"

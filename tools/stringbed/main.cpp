@@ -17,7 +17,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
 #include <exception>
+#include <limits>
+#include <system_error>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -34,12 +37,20 @@ bool is_count(const std::string& value)
            !(value.size() > 1 && value[0] == '0');
 }
 
-/// A count (is_count), and with `positive`, not zero.
+/// A count (is_count) that fits the option's std::size_t (CLI11 would read a larger one as the
+/// largest), and with `positive`, not zero.
 CLI::Validator count_check(bool positive = false)
 {
     return CLI::Validator(
         [positive](std::string& value) {
-            return is_count(value) && !(positive && value == "0") ? std::string()
+            std::size_t n = 0;
+            const bool fits = is_count(value) &&
+                              std::from_chars(value.data(), value.data() + value.size(), n).ec == std::errc{};
+            if (is_count(value) && !fits) {
+                return "expected a count of at most " + std::to_string(std::numeric_limits<std::size_t>::max()) +
+                       ", got '" + value + "'";
+            }
+            return fits && !(positive && n == 0) ? std::string()
                    : positive                    ? "expected a positive integer, got '" + value + "'"
                                                  : "expected a count (0 or more), got '" + value + "'";
         },

@@ -325,7 +325,7 @@ class Bed:
         for (main, cross), node in sorted(field.nodes.items()):
             x = self.mains.get(main, (math.nan,))[0]
             y = self.crosses.get(cross, (math.nan,))[0]
-            if not (abs(x - node[0]) <= 1e-6 * max(1.0, abs(x)) and abs(y - node[1]) <= 1e-6 * max(1.0, abs(y))):
+            if not (abs(x - node[0]) <= 1e-6 and abs(y - node[1]) <= 1e-6):  # mm
                 raise PlotError(f"{self.path}: main {main} and cross {cross} do not cross at ({node[0]:g}, "
                                 f"{node[1]:g}) mm, as in {source} (the bed of another scene?)")
 

@@ -45,8 +45,9 @@ Range::Range(const json& axis, std::size_t max_values, std::string& error) {
             return;
         }
         if (count > 1 && m_from == m_to) {
-            error = "from = to gives " + std::to_string(count) + " equal values, the same point " +
-                    std::to_string(count) + " times; use count 1, or to != from";
+            error = "from = to: count " + std::to_string(count) + " gives the value " + std::to_string(count) +
+                    " times, and an axis takes each value once; use count 1 (a constant belongs in the scene), or "
+                    "to != from";
             return;
         }
         if (static_cast<std::uint64_t>(count) > max_values) {

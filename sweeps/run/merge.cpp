@@ -55,7 +55,7 @@ private:
             throw MergeError(m_file.string() + ":" + std::to_string(error.line) + ": " + error.reason);
         }
         if (m_reader.last_unterminated()) {
-            throw MergeError(m_file.string() + ": line " + std::to_string(m_reader.line()) +
+            throw MergeError(m_file.string() + ":" + std::to_string(m_reader.line()) +
                              " is cut short (no line break at the end of the file)");
         }
         return true;
@@ -204,12 +204,12 @@ std::vector<std::uint32_t> merge_rows(const fs::path& dir, const std::vector<Sha
         while (reader != nullptr && reader->has_row()) {
             std::size_t row_point = 0;
             if (reader->row().size() != header.size() || !parse_index(reader->row()[0], row_point)) {
-                throw MergeError(reader->file().string() + ": line " + std::to_string(reader->line()) +
+                throw MergeError(reader->file().string() + ":" + std::to_string(reader->line()) +
                                  ": malformed row");
             }
             if (row_point != point) {
                 if (row_point < point || row_point % n != point % n) {
-                    throw MergeError(reader->file().string() + ": line " + std::to_string(reader->line()) +
+                    throw MergeError(reader->file().string() + ":" + std::to_string(reader->line()) +
                                      ": point " + std::to_string(row_point) + " out of order or not this shard's");
                 }
                 break;
@@ -221,7 +221,7 @@ std::vector<std::uint32_t> merge_rows(const fs::path& dir, const std::vector<Sha
     }
     for (const auto& reader : readers) {
         if (reader && reader->has_row()) {
-            throw MergeError(reader->file().string() + ": line " + std::to_string(reader->line()) +
+            throw MergeError(reader->file().string() + ":" + std::to_string(reader->line()) +
                              ": rows beyond the sweep's points");
         }
     }
@@ -375,7 +375,7 @@ MergeSummary merge_shards(const fs::path& dir)
     out.append(csv_row(header));
     for (std::size_t point = 0; point < total; ++point) {
         ShardReader& reader = *readers[point % n];
-        const std::string where = reader.file().string() + ": line " + std::to_string(reader.line());
+        const std::string where = reader.file().string() + ":" + std::to_string(reader.line());
         if (!reader.has_row()) {
             throw MergeError(reader.file().string() + ": point " + std::to_string(point) + " is missing");
         }
@@ -404,17 +404,19 @@ MergeSummary merge_shards(const fs::path& dir)
             std::size_t crossings = 0;
             (void)parse_index(row[crossings_column], crossings);
             const ShardDir& shard = shards[point % n];
-            const auto lost = [&](const char* name, std::uint32_t has, const std::string& wants) {
+            const auto lost = [&](const char* name, std::uint32_t has, const std::string& wants, bool fewer) {
                 throw MergeError((shard.path / name).string() + ": point " + std::to_string(point) + " has " +
-                                 std::to_string(has) + " rows, its scene asks for " + wants +
-                                 " (a file lost or cut since the shard finished); run that shard again into an "
-                                 "empty folder");
+                                 std::to_string(has) + " rows, its scene asks for " + wants + " (the file was " +
+                                 (fewer ? "lost or cut" : "changed") + " after the shard finished); remove " +
+                                 shard.path.string() + " and run it again with --shard " +
+                                 std::to_string(shard.index) + "/" + std::to_string(n) + " --out " + dir.string());
             };
             if (scene.asks_for("field") && field_rows[point] != crossings) {
-                lost("field.csv", field_rows[point], "one per crossing (" + std::to_string(crossings) + ")");
+                lost("field.csv", field_rows[point], "one per crossing (" + std::to_string(crossings) + ")",
+                     field_rows[point] < crossings);
             }
             if (scene.asks_for("curve") && curve_rows[point] == 0) {
-                lost("curve.csv", 0, "its load curve");
+                lost("curve.csv", 0, "its load curve", true);
             }
         }
         out.append(csv_row(row));
@@ -425,7 +427,7 @@ MergeSummary merge_shards(const fs::path& dir)
     }
     for (const auto& reader : readers) {
         if (reader->has_row()) {
-            throw MergeError(reader->file().string() + ": line " + std::to_string(reader->line()) +
+            throw MergeError(reader->file().string() + ":" + std::to_string(reader->line()) +
                              ": rows beyond the sweep's points");
         }
     }

@@ -100,6 +100,25 @@ void reopen_unfinished(const fs::path& dir)
     }
 }
 
+/// The folder `dir` names, resolved whatever --out says of it ("x/.", a symbolic link), and the
+/// folder that holds it: as written where --out names the folder itself ("sx/shard-0-of-3" gives
+/// "sx"), else resolved.
+struct FolderNames {
+    fs::path itself, parent;
+};
+FolderNames folder_names(const fs::path& dir)
+{
+    std::error_code error;
+    fs::path itself = fs::weakly_canonical(fs::absolute(dir), error);
+    if (error) itself = fs::absolute(dir).lexically_normal();
+    itself = (itself / "").parent_path();  // without a trailing separator
+    const fs::path written = (dir / "").parent_path();
+    fs::path parent = written.filename() == itself.filename()
+                          ? (written.has_parent_path() ? written.parent_path() : fs::path("."))
+                          : itself.parent_path();
+    return {std::move(itself), std::move(parent)};
+}
+
 /// The files a run of `config` writes into its directory besides points.csv and manifest.json:
 /// field.csv and curve.csv, and for a whole run summary.csv and the config's tables.
 std::vector<std::string> result_names(const Config& config, bool shard)
@@ -422,10 +441,11 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     }
     // A shard's folder is continued as that shard (into --out, where merge looks for it): as a
     // whole run it would keep a shard's rows for the sweep's or finish with a third of them.
-    const fs::path dir_itself = (dir / "").parent_path();  // without a trailing separator
-    if (Shard named; !options.shard && parse_shard_dir_name(dir_itself.filename().string(), named) &&
-        (finished || partial || loose)) {
-        const fs::path parent = dir_itself.has_parent_path() ? dir_itself.parent_path() : fs::path(".");
+    // A finished run is judged by its manifest (below), which says whether it is a shard's.
+    const FolderNames names = folder_names(dir);
+    const fs::path& parent = names.parent;
+    if (Shard named; !options.shard && !finished && (partial || loose) &&
+        parse_shard_dir_name(names.itself.filename().string(), named)) {
         throw OutputExists(dir.string() + " is the folder of shard " + std::to_string(named.index) + "/" +
                            std::to_string(named.count) + "; continue it with --shard " +
                            std::to_string(named.index) + "/" + std::to_string(named.count) + " --out " +
@@ -448,6 +468,11 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
             manifest = read_manifest(dir / manifest_name);
         } catch (const std::runtime_error& error) {
             throw OutputExists(std::string(error.what()) + "; choose a new --out");
+        }
+        if (manifest.shard && !options.shard) {
+            const std::string k_of_n = std::to_string(manifest.shard->index) + "/" + std::to_string(manifest.shard->count);
+            throw OutputExists(dir.string() + " holds shard " + k_of_n + " of a sweep, finished: merge it with the others (stringbed merge " +
+                               parent.string() + "), or choose a new --out");
         }
         if (manifest.shard != options.shard) {
             throw OutputExists(dir.string() + " holds a finished run of " +

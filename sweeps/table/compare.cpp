@@ -80,6 +80,40 @@ std::optional<std::string> decimal_integer(std::string_view cell)
     return (negative && digits != "0" ? "-" : "") + std::string(digits);
 }
 
+/// |a - b| / max(|a|, |b|) of two different canonical decimal_integer strings, to about 15
+/// digits at any length: with the digits themselves, since beyond 2^53 two integers that differ
+/// can be one double, and beyond 1e308 none is.
+double integer_relative_difference(const std::string& a, const std::string& b)
+{
+    const bool neg_a = a.front() == '-', neg_b = b.front() == '-';
+    std::string x = a.substr(neg_a ? 1 : 0), y = b.substr(neg_b ? 1 : 0);  // magnitudes
+    const auto less = [](const std::string& p, const std::string& q) {
+        return p.size() != q.size() ? p.size() < q.size() : p < q;
+    };
+    if (less(x, y)) std::swap(x, y);  // x the larger magnitude
+    // The difference's magnitude: |x| - |y| for the same sign, |x| + |y| otherwise, digit by digit.
+    std::string d(x.size() + 1, '0');
+    int carry = 0;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+        const int dx = k < x.size() ? x[x.size() - 1 - k] - '0' : 0;
+        const int dy = k < y.size() ? y[y.size() - 1 - k] - '0' : 0;
+        int digit = neg_a == neg_b ? dx - dy - carry : dx + dy + carry;
+        carry = neg_a == neg_b ? (digit < 0 ? 1 : 0) : (digit >= 10 ? 1 : 0);
+        digit += neg_a == neg_b ? (digit < 0 ? 10 : 0) : (digit >= 10 ? -10 : 0);
+        d[d.size() - 1 - k] = static_cast<char>('0' + digit);
+    }
+    d.erase(0, std::min(d.find_first_not_of('0'), d.size() - 1));
+    // Each as m * 10^e with m from its first 17 digits.
+    const auto leading = [](const std::string& digits, int& exponent) {
+        const std::size_t n = std::min<std::size_t>(digits.size(), 17);
+        exponent = static_cast<int>(digits.size() - n);
+        return *parse_double(digits.substr(0, n));
+    };
+    int e_d = 0, e_x = 0;
+    const double m_d = leading(d, e_d), m_x = leading(x, e_x);
+    return m_d / m_x * std::pow(10.0, e_d - e_x);
+}
+
 /// How a column compares: integer when named so or when every non-empty cell of both files is
 /// an integer, number when every non-empty cell is a number, text otherwise.
 Kind kind_of(std::string_view name, const Table& a, std::size_t column_a, const Table& b,
@@ -188,12 +222,7 @@ bool cells_equal(const std::string& a, const std::string& b, Kind kind, double r
             if (*x == *y) {
                 return true;
             }
-            const auto dx = parse_double(*x);  // nullopt beyond the largest double
-            const auto dy = parse_double(*y);
-            if (dx && dy) {
-                const double scale = std::max(std::abs(*dx), std::abs(*dy));
-                relative = scientific(std::abs(*dx / scale - *dy / scale));
-            }
+            relative = scientific(integer_relative_difference(*x, *y));
         }
         return false;
     }
@@ -483,7 +512,11 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
     } catch (const CompareError&) {
         report.finish_list();
         throw;
-    } catch (const std::exception& error) {  // a file-system failure
+    } catch (const std::filesystem::filesystem_error& error) {  // as "PATH: REASON"
+        report.finish_list();
+        throw CompareError(error.path1().empty() ? error.code().message()
+                                                 : error.path1().string() + ": " + error.code().message());
+    } catch (const std::exception& error) {
         report.finish_list();
         throw CompareError(error.what());
     }

@@ -86,7 +86,8 @@ TEST_CASE("malformed ranges say why") {
     CHECK(error_of(R"({"from": 0, "to": 1, "count": 0})") == "count must be >= 1");
     // The same value three times: one point run three times, and counted so in the tables.
     CHECK(error_of(R"({"from": 2, "to": 2, "count": 3})") ==
-          "from = to gives 3 equal values, the same point 3 times; use count 1, or to != from");
+          "from = to: count 3 gives the value 3 times, and an axis takes each value once; use count 1 (a constant "
+          "belongs in the scene), or to != from");
     CHECK(error_of(R"({"from": 2, "to": 2, "count": 1})").empty());
 }
 

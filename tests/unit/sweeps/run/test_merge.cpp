@@ -299,7 +299,7 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
     {
         ScratchDir dir;
         edit_shard_row(config, dir.path(), 1, 1, "status", "bad");  // point 1: the shard's first row
-        CHECK(merge_error(dir.path()).find("line 2: point 1 has status \"bad\", not one a run writes") !=
+        CHECK(merge_error(dir.path()).find("points.csv:2: point 1 has status \"bad\", not one a run writes") !=
               std::string::npos);
         CHECK(only_shards(dir.path()));
     }

@@ -350,12 +350,21 @@ TEST_CASE("a shard's folder resumes as that shard only")
         sweep_into(config, folder, 2, true);
         FAIL("expected OutputExists");
     } catch (const OutputExists& error) {
-        CHECK(std::string(error.what()).find("--shard 0/3 --out " + dir.path().string()) != std::string::npos);
+        CHECK(std::string(error.what()).find("holds shard 0/3 of a sweep, finished: merge it with the others (stringbed merge " +
+                                             dir.path().string() + ")") != std::string::npos);
     }
     // An interrupted one too: it would run every point into the shard's folder.
     fs::rename(folder / "points.csv", partial_path(folder, "points.csv"));
     fs::remove(folder / "manifest.json");
-    CHECK_THROWS_AS(sweep_into(config, folder, 2, true), OutputExists);
+    try {
+        sweep_into(config, folder, 2, true);
+        FAIL("expected OutputExists");
+    } catch (const OutputExists& error) {
+        CHECK(std::string(error.what()).find("--shard 0/3 --out " + dir.path().string()) != std::string::npos);
+    }
+    CHECK_THROWS_AS(sweep_into(config, folder / ".", 2, true), OutputExists);  // its name hidden
+    fs::create_directory_symlink(folder, dir / "latest");
+    CHECK_THROWS_AS(sweep_into(config, dir / "latest", 2, true), OutputExists);
     CHECK(read_text(partial_path(folder, "points.csv")) == before);
     // As the shard it is, it finishes.
     shard.resume = true;
@@ -368,8 +377,12 @@ TEST_CASE("a shard's folder resumes as that shard only")
         sweep_into(config, moved / "renamed", 2, true);
         FAIL("expected OutputExists");
     } catch (const OutputExists& error) {
-        CHECK(std::string(error.what()).find("finished run of shard 0/3, not of the whole sweep") != std::string::npos);
+        CHECK(std::string(error.what()).find("holds shard 0/3 of a sweep, finished") != std::string::npos);
     }
+    // A whole run that a folder of a shard's name holds is the whole run its manifest says.
+    ScratchDir named;
+    sweep_into(config, named / "shard-0-of-2", 2);
+    CHECK(sweep_into(config, named / "shard-0-of-2", 2, true).already_complete);
 }
 
 TEST_CASE("a manifest that cannot be read makes the folder unusable, not unwritable")

@@ -129,15 +129,26 @@ TEST_CASE("compare: integer columns compare exactly, whatever the tolerance")
     CHECK(compare_texts("point,slipped\n0,3\n", "point,slipped\n0,4\n", loose).code == compare_different);
     // n holds integers in both files, so it is an integer column too.
     CHECK(compare_texts("point,n\n0,3\n1,7\n", "point,n\n0,4\n1,7\n", loose).code == compare_different);
-    // Beyond 64 bits and beyond what a double tells apart, still digit by digit.
-    CHECK(compare_texts("point,n\n0,123456789012345678901234\n", "point,n\n0,123456789012345678901235\n", loose)
-              .code == compare_different);
+    // Beyond 64 bits and beyond what a double tells apart, still digit by digit, and the relative
+    // difference from the digits: 1 / 123456789012345678901235 = 8.1e-24.
+    const Outcome big =
+        compare_texts("point,n\n0,123456789012345678901234\n", "point,n\n0,123456789012345678901235\n", loose);
+    CHECK(big.code == compare_different);
+    CHECK_MESSAGE(contains(big.text, "(relative difference 8.10e-24)"), big.text);
+    // Opposite signs: (5e22 + 5e22) / 5e22 = 2.
+    CHECK_MESSAGE(contains(compare_texts("point,n\n0,50000000000000000000000\n", "point,n\n0,-50000000000000000000000\n",
+                                         loose).text,
+                           "(relative difference 2.00e+00)"),
+                  "opposite signs");
     CHECK(compare_texts("point,n\n0,-18446744073709551617\n", "point,n\n0,-18446744073709551616\n", loose)
               .code == compare_different);
-    const std::string huge(400, '7');  // beyond the largest double
-    CHECK(compare_texts("point,n\n0," + huge + "\n", "point,n\n0," + huge + "8\n", loose).code == compare_different);
+    const std::string huge(400, '7');  // beyond the largest double: 7...7 against 7...78, R = 0.9
+    const Outcome beyond = compare_texts("point,n\n0," + huge + "\n", "point,n\n0," + huge + "8\n", loose);
+    CHECK(beyond.code == compare_different);
+    CHECK_MESSAGE(contains(beyond.text, "(relative difference 9.00e-01)"), beyond.text);
     CHECK(compare_texts("point,n\n0," + huge + "\n", "point,n\n0,000" + huge + "\n", loose).code == compare_equal);
-    // The same integer written with leading zeros or as -0 is the same integer.
+    // The same integer written with leading zeros or as -0 is the same integer (as it was within
+    // 64 bits).
     CHECK(compare_texts("point,n\n0,007\n1,0\n", "point,n\n0,7\n1,-0\n", loose).code == compare_equal);
     // One cell with a decimal point makes the column a float column.
     CHECK(compare_texts("point,n\n0,3\n1,7.5\n", "point,n\n0,4\n1,7.5\n", loose).code == compare_equal);

@@ -65,6 +65,30 @@ void write(const fs::path& file, const std::string& text)
     std::ofstream(file, std::ios::binary) << text;
 }
 
+/// An uninterrupted run of a config and the text of its points, field and curve files.
+struct WholeRun {
+    explicit WholeRun(const Config& config)
+    {
+        sweep_into(config, dir.path(), 2);
+        points = read_text(dir / "points.csv");
+        field = read_text(dir / "field.csv");
+        curve = read_text(dir / "curve.csv");
+    }
+    ScratchDir dir;
+    std::string points, field, curve;
+};
+
+/// Resumes `config` in `dir` on one thread; `calls` counts the points it computes.
+RunSummary resume_counting(const Config& config, const fs::path& dir, int& calls)
+{
+    RunOptions options;
+    options.out_dir = dir;
+    options.jobs = 1;
+    options.resume = true;
+    options.simulate = [&calls](const Scene& scene) { ++calls; return simulate(scene); };
+    return run_sweep(config, options);
+}
+
 }  // namespace
 
 TEST_CASE("a run stopped by the stop flag resumes to the uninterrupted result")
@@ -112,11 +136,8 @@ TEST_CASE("a run stopped by the stop flag resumes to the uninterrupted result")
 TEST_CASE("resume from a truncated partial with a torn last line")
 {
     const Config config = small_config();
-    ScratchDir whole;
-    sweep_into(config, whole.path(), 2);
-    const std::string points = read_text(whole / "points.csv");
-    const std::string field = read_text(whole / "field.csv");
-    const std::string curve = read_text(whole / "curve.csv");
+    const WholeRun whole(config);
+    const std::string &points = whole.points, &field = whole.field, &curve = whole.curve;
 
     // What a crash leaves: points.csv through point 7 and half of point 8's row; field and curve
     // (written before their point's row) through point 8, field also half a row of point 9.
@@ -127,27 +148,19 @@ TEST_CASE("resume from a truncated partial with a torn last line")
         write(partial_path(dir.path(), "field.csv"), cut_after_point(field, 8, 11));
         write(partial_path(dir.path(), "curve.csv"), cut_after_point(curve, 8, 0));
         int calls = 0;
-        RunOptions options;
-        options.out_dir = dir.path();
-        options.jobs = 1;
-        options.resume = true;
-        options.simulate = [&](const Scene& scene) { ++calls; return simulate(scene); };
-        const RunSummary resumed = run_sweep(config, options);
+        const RunSummary resumed = resume_counting(config, dir.path(), calls);
         CHECK(resumed.resumed_points == 8);
         CHECK(calls == 10);
-        check_same_results(whole.path(), dir.path());
+        check_same_results(whole.dir.path(), dir.path());
     }
 }
 
 TEST_CASE("resume computes again the kept points whose field or curve rows were lost")
 {
     const Config config = small_config();
-    ScratchDir whole;
-    sweep_into(config, whole.path(), 2);
-    const std::string points = read_text(whole / "points.csv");
-    const std::string field = read_text(whole / "field.csv");
-    const std::string curve = read_text(whole / "curve.csv");
-    const auto records = read_records(whole / "points.csv");
+    const WholeRun whole(config);
+    const std::string &points = whole.points, &field = whole.field, &curve = whole.curve;
+    const auto records = read_records(whole.dir / "points.csv");
     const auto status = static_cast<std::size_t>(
         std::find(records.front().begin(), records.front().end(), "status") - records.front().begin());
     REQUIRE(status < records.front().size());
@@ -186,15 +199,10 @@ TEST_CASE("resume computes again the kept points whose field or curve rows were 
         if (loss.field) write(partial_path(dir.path(), "field.csv"), *loss.field);
         if (loss.curve) write(partial_path(dir.path(), "curve.csv"), *loss.curve);
         int calls = 0;
-        RunOptions options;
-        options.out_dir = dir.path();
-        options.jobs = 1;
-        options.resume = true;
-        options.simulate = [&](const Scene& scene) { ++calls; return simulate(scene); };
-        const RunSummary resumed = run_sweep(config, options);
+        const RunSummary resumed = resume_counting(config, dir.path(), calls);
         CHECK(resumed.resumed_points == std::min<std::size_t>(loss.kept, 8));
         CHECK(static_cast<std::size_t>(calls) == 18 - resumed.resumed_points);
-        check_same_results(whole.path(), dir.path());
+        check_same_results(whole.dir.path(), dir.path());
     }
 }
 

@@ -2,11 +2,16 @@
 
 #include "csv.hpp"
 
+#include <cmath>
+
 namespace stringbed::sweeps {
 
 double to_lb_per_in(double stiffness_N_per_mm)
 {
-    return stiffness_N_per_mm * 25.4 / 4.4482216152605;
+    const double scaled = stiffness_N_per_mm * 25.4;
+    // Near the largest double the product overflows where the result does not: divide first.
+    if (!std::isfinite(scaled) && std::isfinite(stiffness_N_per_mm)) return stiffness_N_per_mm / 4.4482216152605 * 25.4;
+    return scaled / 4.4482216152605;
 }
 
 bool is_timing_column(std::string_view name)

@@ -49,10 +49,28 @@ struct Header {
 
 /// Count, compensated sum and extremes of a stream of doubles; results depend only on the order
 /// of the values, so the same points.csv gives the same bytes.
+/// A compensated (Neumaier) sum, added to in order.
+struct CompensatedSum {
+    double sum = 0.0;
+    double compensation = 0.0;  // the low-order part lost by `sum`
+
+    void add(double value)
+    {
+        const double total = sum + value;
+        if (std::isfinite(total)) {
+            compensation += std::abs(sum) >= std::abs(value) ? (sum - total) + value : (value - total) + sum;
+        }
+        sum = total;
+    }
+    [[nodiscard]] double total() const { return std::isfinite(sum) ? sum + compensation : sum; }
+};
+
 struct Accumulator {
     long long count = 0;
-    double sum = 0.0;
-    double compensation = 0.0;  // Neumaier: the low-order part lost by `sum`
+    CompensatedSum plain;
+    // The same sum of value * 2^-64, exact for every value above 2^-958: the mean of values near
+    // the largest double, whose plain sum overflows, is still finite.
+    CompensatedSum scaled;
     double min = std::numeric_limits<double>::infinity();
     double max = -std::numeric_limits<double>::infinity();
     std::string point_of_min;
@@ -69,19 +87,19 @@ struct Accumulator {
             point_of_max = point;
         }
         ++count;
-        const double total = sum + value;
-        if (std::isfinite(total)) {
-            compensation += std::abs(sum) >= std::abs(value) ? (sum - total) + value
-                                                             : (value - total) + sum;
-        }
-        sum = total;
+        plain.add(value);
+        scaled.add(std::ldexp(value, -64));
     }
 
-    [[nodiscard]] double total() const
+    [[nodiscard]] double total() const { return plain.total(); }
+    [[nodiscard]] double mean() const
     {
-        return std::isfinite(sum) ? sum + compensation : sum;
+        const double total = plain.total();
+        if (std::isfinite(total) || !std::isfinite(min) || !std::isfinite(max)) {
+            return total / static_cast<double>(count);
+        }
+        return std::ldexp(scaled.total() / static_cast<double>(count), 64);  // the plain sum overflowed
     }
-    [[nodiscard]] double mean() const { return total() / static_cast<double>(count); }
 
     [[nodiscard]] std::string cell(const std::string& reduce) const
     {

@@ -6,6 +6,8 @@
 
 #include <doctest/doctest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 
@@ -32,6 +34,9 @@ TEST_CASE("lb/in conversion: 1 N/mm is 5.710147 lb/in")
     // 1 lbf = 4.4482216152605 N and 1 in = 25.4 mm exactly; the published factor is 5.710147.
     CHECK(to_lb_per_in(1.0) == doctest::Approx(5.710147).epsilon(1e-7));
     CHECK(to_lb_per_in(10.0) == doctest::Approx(57.10147).epsilon(1e-7));
+    // Near the largest double: 1.7e307 N/mm is 9.7e307 lb/in, though 1.7e307 x 25.4 overflows.
+    CHECK(to_lb_per_in(1.7e307) == doctest::Approx(1.7e307 * (25.4 / 4.4482216152605)).epsilon(1e-15));
+    CHECK(to_lb_per_in(std::numeric_limits<double>::infinity()) == std::numeric_limits<double>::infinity());
 }
 
 TEST_CASE("parameter cells: strings bare, numbers shortest round-trip")

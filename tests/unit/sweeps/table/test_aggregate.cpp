@@ -144,6 +144,19 @@ TEST_CASE("write_tables: the mean is summed with compensation, so cancellation l
     CHECK(read_text(dir.path() / "t.csv") == "k,v\na," + format_number(1.0 / 3.0) + "\n");
 }
 
+TEST_CASE("write_tables: the mean of values near the largest double is finite, where their sum is not")
+{
+    // 1.5e308 + 1.7e308 overflows; their mean, 1.6e308, does not. The sum stays inf, as it is.
+    const ScratchDir dir;
+    const auto points = dir.write("points.csv",
+                                  "point,k,status,message,v\n"
+                                  "0,a,ok,,1.5e+308\n"
+                                  "1,a,ok,,1.7e+308\n");
+    write_tables({table("m", "v", "k", "", "mean"), table("s", "v", "k", "", "sum")}, points, dir.path());
+    CHECK(read_text(dir.path() / "m.csv") == "k,v\na,1.6e+308\n");
+    CHECK(read_text(dir.path() / "s.csv") == "k,v\na,inf\n");
+}
+
 TEST_CASE("write_tables: parameter cells that need quoting stay one cell")
 {
     const ScratchDir dir;

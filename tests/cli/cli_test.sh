@@ -90,6 +90,10 @@ JSON
     expect_in stdout "calibration: 0 points done; point 0 still running after 3 s"
     expect_in stdout "estimated run time: more than"
     expect_exit 2 "$stringbed"
+    # An empty CONFIG (an unset variable) is refused, not read as "the embedded default".
+    expect_exit 2 "$stringbed" run "" --out empty-config
+    expect_in stderr "stringbed: CONFIG: expected a config file, got an empty string"
+    [[ ! -e empty-config ]] || fail "a refused run made its output folder"
     # A count beyond 64 bits is refused as such, not read as the largest one.
     expect_exit 2 "$stringbed" bed --point 99999999999999999999
     expect_in stderr "stringbed: --point: expected a count of at most 18446744073709551615, got '99999999999999999999'"

@@ -80,7 +80,15 @@ CLI::Validator non_empty_check()
 
 void add_config_options(CLI::App& command, ConfigArgs& args, bool size_limits)
 {
-    command.add_option("CONFIG", args.config_path, "JSON config (default: the embedded paper specimen)");
+    // An empty CONFIG (an unset shell variable) is refused: it would silently mean the default.
+    command.add_option("CONFIG", args.config_path, "JSON config (default: the embedded paper specimen)")
+        ->check(CLI::Validator(
+            [](std::string& value) {
+                return value.empty() ? std::string("expected a config file, got an empty string (give no CONFIG "
+                                                   "for the embedded default)")
+                                     : std::string();
+            },
+            ""));
     command.add_option("--set", args.sets, "Override a value before checking: PATH=VALUE (repeatable)")
         ->allow_extra_args(false);
     if (size_limits) {

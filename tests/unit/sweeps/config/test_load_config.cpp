@@ -64,6 +64,11 @@ TEST_CASE("--set: an unknown path suggests the nearest, a bad value is checked l
     const auto into_object = problems_of(specimen(), item);
     REQUIRE(into_object.size() == 1);
     CHECK_FALSE(contains(into_object[0].message, "array"));
+    // An empty name is one problem, one line: the pattern's.
+    item.sets = {"name="};
+    const auto empty_name = problems_of(specimen(), item);
+    REQUIRE(empty_name.size() == 1);
+    CHECK(contains(empty_name[0].message, "must be letters, digits"));
     // A set value changes the hash.
     LoadOptions angle;
     angle.sets = {"scene.load.angle_deg=30"};

@@ -8,6 +8,7 @@
 #include "sweep_spec.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <exception>
 #include <map>
 #include <regex>
@@ -106,14 +107,16 @@ std::string apply_set(json& document, const std::string& set, const Schema& sche
 /// The place in the config of what sets the value at `pointer` (a pointer into a point's document)
 /// of point `index`: the point's list entry, a zip axis or a grid axis whose path is that value,
 /// lies inside it or holds it; failing that, one that sets a value beside it (a swept shape, for
-/// a key that shape requires). Empty when the sweep sets none of these.
-std::string sweep_source(const Config& config, std::size_t points, std::size_t index, const std::string& pointer) {
+/// a key that shape requires; only with `beside`). Empty when the sweep sets none of these.
+std::string sweep_source(const Config& config, std::size_t points, std::size_t index, const std::string& pointer,
+                         bool beside_too = true) {
     const auto under = [](const std::string& a, const std::string& b) {
         return a.size() > b.size() && a.compare(0, b.size(), b) == 0 && a[b.size()] == '/';
     };
     const std::string parent = pointer.substr(0, pointer.rfind('/'));
     const SweepSpec& sweep = config.sweep;
     for (const bool beside : {false, true}) {
+        if (beside && !beside_too) break;
         const auto related = [&](const std::string& path) {
             const std::string p = pointer_of(path);
             return beside ? under(p, parent) : pointer == p || under(pointer, p) || under(p, pointer);
@@ -144,10 +147,35 @@ void check_points(const Config& config, std::size_t max_threads, std::vector<Dia
         std::size_t first = 0;
         std::size_t more = 0;
         bool of_a_kind = false;  ///< found by the schema on a point that stands for its kind
+        std::string message;     ///< as the first point that shows it words it
+        bool varied = false;     ///< a later point words it with other numbers
+    };
+    // Problems whose messages differ only in numbers ("the bed has 1 main", "... 4 mains") are of
+    // one kind: reported once, with the first point. A count's noun may be singular or plural.
+    const auto kind_of = [](const std::string& message) {
+        std::string kind;
+        const auto digit = [&](std::size_t k) { return message[k] >= '0' && message[k] <= '9'; };
+        for (std::size_t k = 0; k < message.size(); ++k) {
+            if (!digit(k)) {
+                kind += message[k];
+                continue;
+            }
+            while (k + 1 < message.size() && digit(k + 1)) ++k;
+            kind += '#';
+            if (k + 1 < message.size() && message[k + 1] == ' ') {  // the noun after it, without a plural s
+                std::size_t end = k + 2;
+                while (end < message.size() && std::isalpha(static_cast<unsigned char>(message[end]))) ++end;
+                const std::size_t stem = end > k + 2 && message[end - 1] == 's' ? end - 1 : end;
+                kind.append(message, k + 1, stem - (k + 1));
+                k = end - 1;
+            }
+        }
+        return kind;
     };
     std::map<std::pair<std::string, std::string>, Seen> seen;
     std::vector<std::pair<std::string, std::string>> order;
     std::vector<std::pair<std::string, std::string>> point_only;  // the first one found
+    std::string point_only_message;
     const std::size_t first_points = std::min(expansion.size(), points_checked);
     std::vector<std::size_t> kinds;
     if (!expansion.paths().empty()) kinds = expansion.representatives(kinds_checked);
@@ -215,19 +243,26 @@ void check_points(const Config& config, std::size_t max_threads, std::vector<Dia
         const bool alone = std::all_of(problems.begin(), problems.end(),
                                        [](const Diagnostic& d) { return d.point_only; });
         for (const auto& d : problems) {
-            const auto key = std::make_pair(d.pointer, d.message);
+            const auto key = std::make_pair(d.pointer, kind_of(d.message));
             if (alone) {
-                if (point_only.empty()) point_only.push_back(key);
+                if (point_only.empty()) {
+                    point_only.push_back(key);
+                    point_only_message = d.message;
+                }
                 continue;
             }
-            auto [it, inserted] = seen.emplace(key, Seen{i, 0, outcomes[k].of_a_kind});
-            if (inserted) order.push_back(key);
-            else ++it->second.more;
+            auto [it, inserted] = seen.emplace(key, Seen{i, 0, outcomes[k].of_a_kind, d.message});
+            if (inserted) {
+                order.push_back(key);
+            } else {
+                ++it->second.more;
+                it->second.varied = it->second.varied || d.message != it->second.message;
+            }
         }
     }
     // Points that fail alone are left to the run, unless no point would run at all.
     if (built == 0 && order.empty() && !point_only.empty()) {
-        seen.emplace(point_only.front(), Seen{0, n - 1, false});
+        seen.emplace(point_only.front(), Seen{0, n - 1, false, point_only_message});
         order.push_back(point_only.front());
     }
     std::size_t reported = 0;
@@ -238,10 +273,11 @@ void check_points(const Config& config, std::size_t max_threads, std::vector<Dia
             break;
         }
         const Seen& s = seen[key];
-        std::string message = key.second;
+        std::string message = s.message;
         // Not a problem of every point, or one the schema found on a point standing for its kind
         // (which says nothing of how many points there are of that kind).
-        if (!expansion.paths().empty() && (s.of_a_kind || s.more + 1 < n)) {
+        // Nor one every point words alike: its numbers are the first point's.
+        if (!expansion.paths().empty() && (s.of_a_kind || s.more + 1 < n || s.varied)) {
             message += " (at point " + std::to_string(s.first);
             const auto values = expansion.values(s.first);
             for (std::size_t k = 0; k < values.size(); ++k)
@@ -249,12 +285,16 @@ void check_points(const Config& config, std::size_t max_threads, std::vector<Dia
             if (s.of_a_kind) {
                 message += ", and every point that differs from it only in numbers";
             } else if (s.more > 0) {
-                message += "; and " + std::to_string(s.more) + " more points";
+                message += "; and " + std::to_string(s.more) + (s.more == 1 ? " more point" : " more points");
             }
             message += ")";
         }
         Diagnostic d{key.first, 0, 0, std::move(message)};
-        if (s.of_a_kind) d.source_pointer = sweep_source(config, expansion.size(), s.first, key.first);
+        // Placed where the sweep sets the value, when it does: the base value may be a good one.
+        // A whole-scene problem takes only what sets that value itself (a key beside it, such as
+        // a swept mu beside post_slip_mm, is no cause of it).
+        if (!expansion.paths().empty())
+            d.source_pointer = sweep_source(config, expansion.size(), s.first, key.first, s.of_a_kind);
         out.push_back(std::move(d));
     }
 }

@@ -24,13 +24,14 @@ Crossing named_by_strings(const json& at, const BedGeometry& bed, std::vector<Di
     bool exists = true;
     if (c.main < 1 || c.main > mains) {
         out.push_back({"/scene/load/at/main", 0, 0,
-                       "main " + std::to_string(c.main) + " does not exist: the bed has " + std::to_string(mains) + " mains"});
+                       "main " + std::to_string(c.main) + " does not exist: the bed has " + std::to_string(mains) +
+                           (mains == 1 ? " main" : " mains")});
         exists = false;
     }
     if (c.cross < 1 || c.cross > crosses) {
         out.push_back({"/scene/load/at/cross", 0, 0,
                        "cross " + std::to_string(c.cross) + " does not exist: the bed has " + std::to_string(crosses) +
-                           " crosses"});
+                           (crosses == 1 ? " cross" : " crosses")});
         exists = false;
     }
     if (exists && !strings_cross(bed.mains[static_cast<size_t>(c.main - 1)], bed.crosses[static_cast<size_t>(c.cross - 1)])) {

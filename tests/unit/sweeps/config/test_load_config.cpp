@@ -214,10 +214,26 @@ TEST_CASE("whole-scene problems of sweep points are found before anything runs")
     // A load at main 8 on beds of 6..10 mains: the points with 6 and 7 mains have no main 8.
     const auto problems = problems_of(specimen(R"("sweep": {"grid": [
       {"path": "scene.bed.mains", "from": 6, "to": 10, "step": 1}]},)"));
-    REQUIRE(problems.size() == 2);
+    // One problem, differing only in numbers between the two: reported once, with the first.
+    REQUIRE(problems.size() == 1);
     CHECK(problems[0].pointer == "/scene/load/at/main");
-    CHECK(problems[0].message == "main 8 does not exist: the bed has 6 mains (at point 0: scene.bed.mains=6)");
-    CHECK(problems[1].message == "main 8 does not exist: the bed has 7 mains (at point 1: scene.bed.mains=7)");
+    CHECK(problems[0].message ==
+          "main 8 does not exist: the bed has 6 mains (at point 0: scene.bed.mains=6; and 1 more point)");
+    // Located in the base: the sweep sets the bed's mains, not the load's main.
+    CHECK(problems[0].line == 7);
+    // A load swept onto a main the bed lacks is placed at the axis that sets it, not at the base's
+    // good value.
+    const auto swept = problems_of(specimen(R"("sweep": {"grid": [
+      {"path": "scene.load.at.main", "values": [8, 20]}]},)"));
+    REQUIRE(swept.size() == 1);
+    CHECK(swept[0].message == "main 20 does not exist: the bed has 16 mains (at point 1: scene.load.at.main=20)");
+    CHECK(swept[0].line == 4);
+    // Every point fails, each with its own numbers: still one line, the first point's numbers
+    // named as such ("1 main" and "7 mains" are one kind).
+    const auto every = problems_of(specimen(R"("sweep": {"grid": [
+      {"path": "scene.bed.mains", "from": 1, "to": 7, "step": 1}]},)"));
+    REQUIRE(every.size() == 1);
+    CHECK(every[0].message == "main 8 does not exist: the bed has 1 main (at point 0: scene.bed.mains=1; and 6 more points)");
 }
 
 TEST_CASE("a swept key that a point's shape or load position does not take is refused") {
@@ -265,21 +281,17 @@ TEST_CASE("point problems are reported in point order however the points were sh
     const auto problems = problems_of(specimen(R"("sweep": {"grid": [
       {"path": "scene.mains.tension_N", "from": 100, "to": 299.8, "step": 0.2},
       {"path": "scene.bed.mains", "from": 6, "to": 9, "step": 1}]},)"));
-    REQUIRE(problems.size() == 2);
+    REQUIRE(problems.size() == 1);
     CHECK(problems[0].message == "main 8 does not exist: the bed has 6 mains (at point 0: "
-                                 "scene.mains.tension_N=100.0, scene.bed.mains=6; and 999 more points)");
-    CHECK(problems[1].message == "main 8 does not exist: the bed has 7 mains (at point 1: "
-                                 "scene.mains.tension_N=100.0, scene.bed.mains=7; and 999 more points)");
+                                 "scene.mains.tension_N=100.0, scene.bed.mains=6; and 1999 more points)");
     // Mains 9..6 as the slow axis: the problems first show at points 2000 and 3000, in the
     // shares of later threads, and are named by those points.
     const auto late = problems_of(specimen(R"("sweep": {"grid": [
       {"path": "scene.bed.mains", "from": 9, "to": 6, "step": -1},
       {"path": "scene.mains.tension_N", "from": 100, "to": 299.8, "step": 0.2}]},)"));
-    REQUIRE(late.size() == 2);
+    REQUIRE(late.size() == 1);
     CHECK(late[0].message == "main 8 does not exist: the bed has 7 mains (at point 2000: "
-                             "scene.bed.mains=7, scene.mains.tension_N=100.0; and 999 more points)");
-    CHECK(late[1].message == "main 8 does not exist: the bed has 6 mains (at point 3000: "
-                             "scene.bed.mains=6, scene.mains.tension_N=100.0; and 999 more points)");
+                             "scene.bed.mains=7, scene.mains.tension_N=100.0; and 1999 more points)");
 }
 
 TEST_CASE("tables: rows and columns must be swept, names unique") {

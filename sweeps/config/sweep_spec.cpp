@@ -363,12 +363,18 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
             if (folded == own)
                 out.push_back({where + "/name", 0, 0, "\"" + spec.name + "\" is taken by the file " + std::string(own) +
                                                           ".csv that a run writes itself"});
-        if (!swept_known && spec.value.rfind("scene.", 0) == 0) {
+        // A key the schema refused already (an empty value, an unknown reduce) is reported once.
+        const auto refused = [&out](const std::string& pointer) {
+            return std::any_of(out.begin(), out.end(), [&](const Diagnostic& d) { return d.pointer == pointer; });
+        };
+        if (refused(where + "/value")) {
+            // nothing to add
+        } else if (!swept_known && spec.value.rfind("scene.", 0) == 0) {
             // A parameter's column: whether the sweep has it is not known yet.
         } else if (std::find(columns.begin(), columns.end(), spec.value) == columns.end()) {
             out.push_back({where + "/value", 0, 0, "\"" + spec.value + "\" is not a column of points.csv" +
                                                        suggestion(spec.value, columns)});
-        } else if (spec.reduce != "count" && !numeric_column(sweep, spec.value)) {
+        } else if (!refused(where + "/reduce") && spec.reduce != "count" && !numeric_column(sweep, spec.value)) {
             out.push_back({where + "/value", 0, 0, "column \"" + spec.value + "\" holds text, not numbers: reduce \"" +
                                                        spec.reduce + "\" needs a numeric column (\"count\" counts any)"});
         }

@@ -323,6 +323,18 @@ TEST_CASE("tables: rows and columns must be swept, names unique") {
           "table \"K\" is also declared at /tables/0 as \"k\" (one file where case is ignored)");
     CHECK(problem_at(folded, "/tables/2/name").message ==
           "\"Points\" is taken by the file points.csv that a run writes itself");
+    // A value or reduce the schema refused is one problem, not also the table check's.
+    const auto refused = problems_of(specimen(sweep + R"("tables": [
+      {"name": "e", "value": "", "rows": "scene.load.angle_deg"},
+      {"name": "r", "value": "status", "rows": "scene.load.angle_deg", "reduce": "averag"},
+      {"name": "m", "value": "stifness", "rows": "scene.load.angle_deg", "reduce": "averag"}],)"));
+    REQUIRE(refused.size() == 4);
+    CHECK(refused[0].pointer == "/tables/0/value");
+    CHECK(contains(refused[0].message, "at least 1 character"));
+    CHECK(refused[1].pointer == "/tables/1/reduce");
+    CHECK(refused[2].pointer == "/tables/2/value");  // still checked against the columns
+    CHECK(contains(refused[2].message, "is not a column of points.csv"));
+    CHECK(refused[3].pointer == "/tables/2/reduce");
 }
 
 TEST_CASE("tables: a value must be a numeric column unless the table counts") {

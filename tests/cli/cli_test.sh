@@ -255,6 +255,9 @@ unwritable_output)
     expect_in stderr "file/out: cannot create the output directory: file is a file, not a directory"
     expect_exit 3 "$stringbed" run --out file
     expect_in stderr "file: cannot create the output directory: it is a file, not a directory"
+    ln -s nowhere dangling
+    expect_exit 3 "$stringbed" run --out dangling/out
+    expect_in stderr "dangling/out: cannot create the output directory: dangling is a symbolic link to nothing"
     # A name longer than the file system takes: the path and the reason, not the library's wording.
     long_name=$(printf 'a%.0s' {1..300})
     expect_exit 3 "$stringbed" run --out "$long_name"

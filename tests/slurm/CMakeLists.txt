@@ -13,3 +13,11 @@ add_test(NAME slurm.array_and_merge
           ${CMAKE_CURRENT_SOURCE_DIR}/sweep.json
           ${PROJECT_SOURCE_DIR}/tools/slurm/submit.sh)
 set_tests_properties(slurm.array_and_merge PROPERTIES TIMEOUT 240 LABELS slurm)
+
+# submit.sh's own checks, against stand-ins for sbatch and scontrol: no cluster needed.
+add_test(NAME slurm.submit_checks
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/submit_checks.sh
+          ${PROJECT_SOURCE_DIR}/tools/slurm/submit.sh
+          ${stringbed_binary}
+          ${CMAKE_CURRENT_SOURCE_DIR}/sweep.json)
+set_tests_properties(slurm.submit_checks PROPERTIES TIMEOUT 60 LABELS slurm)

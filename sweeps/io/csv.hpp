@@ -26,11 +26,12 @@ std::string csv_row(const std::vector<std::string>& fields);
 /// csv_row(fields) appended to `row`, reusing its storage.
 void append_csv_row(std::string& row, const std::vector<std::string>& fields);
 
-/// A malformed record: what() is "line N: REASON"; a caller that knows the file says
-/// "FILE:N: REASON".
+/// A malformed record: what() is "line N: REASON"; a caller that knows the file says where().
 struct CsvError : std::runtime_error {
     CsvError(long line_number, std::string why)
         : std::runtime_error("line " + std::to_string(line_number) + ": " + why), line(line_number), reason(std::move(why)) {}
+    /// "FILE:N: REASON".
+    [[nodiscard]] std::string where(const std::string& file) const { return file + ":" + std::to_string(line) + ": " + reason; }
     long line;
     std::string reason;
 };

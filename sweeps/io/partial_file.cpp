@@ -201,6 +201,15 @@ PartialFile write_synced(const std::filesystem::path& dir, std::string_view name
     return file;
 }
 
+std::string error_text(const std::exception& error)
+{
+    if (const auto* fs = dynamic_cast<const std::filesystem::filesystem_error*>(&error)) {
+        const std::string reason = fs->code().message();
+        return fs->path1().empty() ? reason : fs->path1().string() + ": " + reason;
+    }
+    return error.what();
+}
+
 void create_output_directory(const std::filesystem::path& dir)
 {
     // A file where the folder or one of its parents must be, or a symbolic link to nothing: say

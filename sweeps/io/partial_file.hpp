@@ -6,6 +6,7 @@
 /// to DIR/NAME and syncs DIR, so that the rename survives a power loss too.
 
 #include <cstdint>
+#include <exception>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -19,6 +20,10 @@ class IoError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+/// One line for what failed: a std::filesystem::filesystem_error as "PATH: REASON" (without the
+/// library's "filesystem error: status:" and brackets), any other exception as its what().
+[[nodiscard]] std::string error_text(const std::exception& error);
 
 /// DIR/.NAME.partial
 [[nodiscard]] std::filesystem::path partial_path(const std::filesystem::path& dir, std::string_view name);

@@ -52,7 +52,7 @@ private:
                 return false;
             }
         } catch (const CsvError& error) {
-            throw MergeError(m_file.string() + ":" + std::to_string(error.line) + ": " + error.reason);
+            throw MergeError(error.where(m_file.string()));
         }
         if (m_reader.last_unterminated()) {
             throw MergeError(m_file.string() + ":" + std::to_string(m_reader.line()) +
@@ -111,7 +111,7 @@ std::vector<ShardDir> find_shards(const fs::path& dir)
         const fs::path manifest = shard.path / "manifest.json";
         if (!fs::exists(manifest)) {
             throw MergeError(shard.path.string() + ": not finished (no manifest.json); continue it with --resume --shard " +
-                             std::to_string(shard.index) + "/" + std::to_string(count));
+                             Shard{shard.index, count}.spec());
         }
         try {
             shard.manifest = read_manifest(manifest);
@@ -120,8 +120,7 @@ std::vector<ShardDir> find_shards(const fs::path& dir)
         }
         if (!shard.manifest.shard || shard.manifest.shard->index != shard.index ||
             shard.manifest.shard->count != count) {
-            throw MergeError(manifest.string() + ": does not describe shard " + std::to_string(shard.index) +
-                             "/" + std::to_string(count));
+            throw MergeError(manifest.string() + ": does not describe shard " + Shard{shard.index, count}.spec());
         }
         if (shard.manifest.config_hash != found.front().manifest.config_hash) {
             throw MergeError(shard.path.string() + ": from another config (hash " + shard.manifest.config_hash +
@@ -408,8 +407,8 @@ MergeSummary merge_shards(const fs::path& dir)
                 throw MergeError((shard.path / name).string() + ": point " + std::to_string(point) + " has " +
                                  std::to_string(has) + " rows, its scene asks for " + wants + " (the file was " +
                                  (fewer ? "lost or cut" : "changed") + " after the shard finished); remove " +
-                                 shard.path.string() + " and run it again with --shard " +
-                                 std::to_string(shard.index) + "/" + std::to_string(n) + " --out " + dir.string());
+                                 shard.path.string() + " and run it again with --shard " + Shard{shard.index, n}.spec() +
+                                 " --out " + dir.string());
             };
             if (scene.asks_for("field") && field_rows[point] != crossings) {
                 lost("field.csv", field_rows[point], "one per crossing (" + std::to_string(crossings) + ")",

@@ -446,10 +446,8 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     const fs::path& parent = names.parent;
     if (Shard named; !options.shard && !finished && (partial || loose) &&
         parse_shard_dir_name(names.itself.filename().string(), named)) {
-        throw OutputExists(dir.string() + " is the folder of shard " + std::to_string(named.index) + "/" +
-                           std::to_string(named.count) + "; continue it with --shard " +
-                           std::to_string(named.index) + "/" + std::to_string(named.count) + " --out " +
-                           parent.string());
+        throw OutputExists(dir.string() + " is the folder of shard " + named.spec() + "; continue it with --shard " +
+                           named.spec() + " --out " + parent.string());
     }
     // Without a run there, a file under a name the run writes is someone else's: the run would
     // overwrite it, or leave it beside its results as if it were one of them.
@@ -470,20 +468,14 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
             throw OutputExists(std::string(error.what()) + "; choose a new --out");
         }
         if (manifest.shard && !options.shard) {
-            const std::string k_of_n = std::to_string(manifest.shard->index) + "/" + std::to_string(manifest.shard->count);
-            throw OutputExists(dir.string() + " holds shard " + k_of_n + " of a sweep, finished: merge it with the others (stringbed merge " +
-                               parent.string() + "), or choose a new --out");
+            throw OutputExists(dir.string() + " holds shard " + manifest.shard->spec() +
+                               " of a sweep, finished: merge it with the others (stringbed merge " + parent.string() +
+                               "), or choose a new --out");
         }
         if (manifest.shard != options.shard) {
-            throw OutputExists(dir.string() + " holds a finished run of " +
-                               (manifest.shard ? "shard " + std::to_string(manifest.shard->index) + "/" +
-                                                     std::to_string(manifest.shard->count)
-                                               : std::string("the whole sweep")) +
-                               ", not of " +
-                               (options.shard ? "shard " + std::to_string(options.shard->index) + "/" +
-                                                    std::to_string(options.shard->count)
-                                              : std::string("the whole sweep")) +
-                               "; choose a new --out");
+            const auto run_of = [](const std::optional<Shard>& s) { return s ? "shard " + s->spec() : "the whole sweep"; };
+            throw OutputExists(dir.string() + " holds a finished run of " + run_of(manifest.shard) + ", not of " +
+                               run_of(options.shard) + "; choose a new --out");
         }
         if (manifest.config_hash != config.hash) {
             throw OutputExists(dir.string() + " holds a finished run of another config (hash " +

@@ -41,6 +41,11 @@ std::string Shard::dir_name() const
     return "shard-" + std::to_string(index) + "-of-" + std::to_string(count);
 }
 
+std::string Shard::spec() const
+{
+    return std::to_string(index) + "/" + std::to_string(count);
+}
+
 Shard parse_shard(std::string_view text)
 {
     const auto slash = text.find('/');

@@ -24,6 +24,8 @@ struct Shard {
     [[nodiscard]] std::size_t point(std::size_t j) const { return index + j * count; }
     /// "shard-K-of-N": the shard's folder inside the run's output directory.
     [[nodiscard]] std::string dir_name() const;
+    /// "K/N", as --shard takes it.
+    [[nodiscard]] std::string spec() const;
 
     friend bool operator==(const Shard&, const Shard&) = default;
 };

@@ -407,7 +407,7 @@ void write_tables(const std::vector<TableSpec>& tables, const std::filesystem::p
             throw std::runtime_error(file + ": is empty; expected a header line");
         }
     } catch (const CsvError& error) {
-        throw std::runtime_error(file + ":" + std::to_string(error.line) + ": " + error.reason);
+        throw std::runtime_error(error.where(file));
     }
     const std::size_t columns = fields.size();
     TableBuilder builder(tables, fields, file);
@@ -417,7 +417,7 @@ void write_tables(const std::vector<TableSpec>& tables, const std::filesystem::p
                 break;
             }
         } catch (const CsvError& error) {
-            throw std::runtime_error(file + ":" + std::to_string(error.line) + ": " + error.reason);
+            throw std::runtime_error(error.where(file));
         }
         const std::string where = file + ":" + std::to_string(reader.line());
         if (fields.size() != columns) {

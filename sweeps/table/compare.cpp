@@ -3,6 +3,7 @@
 
 #include "../io/csv.hpp"
 #include "../io/parse.hpp"
+#include "../io/partial_file.hpp"
 
 #include <algorithm>
 #include <array>
@@ -57,7 +58,7 @@ Table read_table(const std::filesystem::path& path)
     } catch (const CompareError&) {
         throw;
     } catch (const CsvError& error) {
-        throw CompareError(path.string() + ":" + std::to_string(error.line) + ": " + error.reason);
+        throw CompareError(error.where(path.string()));
     } catch (const std::runtime_error& error) {
         throw CompareError(path.string() + ": " + error.what());
     }
@@ -512,13 +513,9 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
     } catch (const CompareError&) {
         report.finish_list();
         throw;
-    } catch (const std::filesystem::filesystem_error& error) {  // as "PATH: REASON"
+    } catch (const std::exception& error) {  // a file-system failure, as "PATH: REASON"
         report.finish_list();
-        throw CompareError(error.path1().empty() ? error.code().message()
-                                                 : error.path1().string() + ": " + error.code().message());
-    } catch (const std::exception& error) {
-        report.finish_list();
-        throw CompareError(error.what());
+        throw CompareError(error_text(error));
     }
     report.finish_list();
     const std::string tolerances =

@@ -75,7 +75,7 @@ int bed_command(const BedArgs& args) {
         sweeps::write_file_aside(out.has_parent_path() ? out.parent_path() : std::filesystem::path("."),
                                  out.filename().string(), text);
     } catch (const std::runtime_error& error) {
-        report_error(error_text(error));
+        report_error(sweeps::error_text(error));
         return exit_io;
     }
     return exit_ok;

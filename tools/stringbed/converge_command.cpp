@@ -4,6 +4,7 @@
 #include "load.hpp"
 
 #include "sweeps/converge/converge.hpp"
+#include "sweeps/io/partial_file.hpp"
 
 #include <cstdio>
 #include <exception>
@@ -34,7 +35,7 @@ int converge_command(const ConvergeArgs& args) {
     try {
         sweeps::write_converge(study, config->name + ": stiffness error against time", out);
     } catch (const std::exception& error) {
-        report_error(error_text(error));
+        report_error(sweeps::error_text(error));
         return exit_io;
     }
     std::printf("reference (adaptive, tolerance %g): stiffness %.12g N/mm, %d slipped\n", options.reference_tolerance,

@@ -15,15 +15,6 @@ namespace stringbed::cli {
 
 void report_error(const std::string& message) { std::cerr << "stringbed: " << sweeps::one_line(message) << '\n'; }
 
-std::string error_text(const std::exception& error)
-{
-    if (const auto* fs = dynamic_cast<const std::filesystem::filesystem_error*>(&error)) {
-        const std::string reason = fs->code().message();
-        return fs->path1().empty() ? reason : fs->path1().string() + ": " + reason;
-    }
-    return error.what();
-}
-
 std::string count_of(std::size_t n, const char* one) { return std::to_string(n) + " " + one + (n == 1 ? "" : "s"); }
 
 void report_scene_error(const sweeps::Config& config, std::optional<std::size_t> point,

@@ -5,7 +5,6 @@
 #include "commands.hpp"
 #include "sweeps/config/config.hpp"
 
-#include <exception>
 #include <optional>
 #include <string>
 
@@ -18,10 +17,6 @@ std::optional<sweeps::Config> load_config_or_report(const ConfigArgs& args, unsi
 
 /// Prints "stringbed: MESSAGE" on stderr.
 void report_error(const std::string& message);
-
-/// What failed, for report_error: a filesystem error as "PATH: REASON" (without the library's
-/// "filesystem error: status:" and brackets), any other exception as its what().
-std::string error_text(const std::exception& error);
 
 /// "1 point", "4 points": `n` and the noun `one`, plural but for 1.
 std::string count_of(std::size_t n, const char* one);

@@ -123,7 +123,7 @@ int write_tables_or_report(const sweeps::Config& config, const std::filesystem::
     try {
         sweeps::write_tables(config, dir / "points.csv", dir);
     } catch (const std::exception& error) {
-        report_error("tables: " + error_text(error));
+        report_error("tables: " + sweeps::error_text(error));
         return exit_io;
     }
     return exit_ok;
@@ -171,7 +171,7 @@ int run_command(const RunArgs& args)
         report_error(error.what());
         return exit_usage;
     } catch (const std::exception& error) {  // IoError and any other failure to write
-        report_error(error_text(error));
+        report_error(sweeps::error_text(error));
         return exit_io;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -220,7 +220,7 @@ int merge_command(const std::string& dir)
         report_error(std::string("merge: ") + error.what());
         return exit_usage;
     } catch (const std::exception& error) {  // IoError and any other failure to write
-        report_error("merge: " + error_text(error));
+        report_error("merge: " + sweeps::error_text(error));
         return exit_io;
     }
     if (const int code = write_tables_or_report(summary.config, dir); code != exit_ok) {

@@ -16,15 +16,4 @@ std::optional<double> parse_double(std::string_view cell)
     return value;
 }
 
-std::optional<long long> parse_integer(std::string_view cell)
-{
-    long long value = 0;
-    const char* const end = cell.data() + cell.size();
-    const auto [stop, error] = std::from_chars(cell.data(), end, value);
-    if (cell.empty() || error != std::errc{} || stop != end) {
-        return std::nullopt;
-    }
-    return value;
-}
-
 }  // namespace stringbed::sweeps

@@ -11,7 +11,4 @@ namespace stringbed::sweeps {
 /// else, including an empty cell, a leading '+' or surrounding spaces.
 [[nodiscard]] std::optional<double> parse_double(std::string_view cell);
 
-/// The whole cell as a decimal integer ("-42"); nullopt otherwise (also for "1.0" or "1e3").
-[[nodiscard]] std::optional<long long> parse_integer(std::string_view cell);
-
 }  // namespace stringbed::sweeps

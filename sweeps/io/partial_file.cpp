@@ -216,17 +216,17 @@ void create_output_directory(const std::filesystem::path& dir)
     // which, rather than the system's "Not a directory" or "File exists".
     std::error_code error;
     for (std::filesystem::path at = dir; !at.empty(); at = at.parent_path()) {
+        const auto refuse = [&](const char* what) {
+            throw IoError(dir.string() + ": cannot create the output directory: " +
+                          (at == dir ? std::string("it is") : at.string() + " is") + what);
+        };
         const std::filesystem::file_status status = std::filesystem::status(at, error);
         if (!std::filesystem::exists(status) && std::filesystem::is_symlink(std::filesystem::symlink_status(at, error))) {
-            throw IoError(dir.string() + ": cannot create the output directory: " +
-                          (at == dir ? std::string("it is") : at.string() + " is") +
-                          " a symbolic link to nothing");
+            refuse(" a symbolic link to nothing");
         }
         if (std::filesystem::exists(status)) {
             if (!std::filesystem::is_directory(status)) {
-                throw IoError(dir.string() + ": cannot create the output directory: " +
-                              (at == dir ? std::string("it is") : at.string() + " is") +
-                              " a file, not a directory");
+                refuse(" a file, not a directory");
             }
             break;
         }

@@ -442,12 +442,12 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     // A shard's folder is continued as that shard (into --out, where merge looks for it): as a
     // whole run it would keep a shard's rows for the sweep's or finish with a third of them.
     // A finished run is judged by its manifest (below), which says whether it is a shard's.
-    const FolderNames names = folder_names(dir);
-    const fs::path& parent = names.parent;
-    if (Shard named; !options.shard && !finished && (partial || loose) &&
-        parse_shard_dir_name(names.itself.filename().string(), named)) {
-        throw OutputExists(dir.string() + " is the folder of shard " + named.spec() + "; continue it with --shard " +
-                           named.spec() + " --out " + parent.string());
+    if (Shard named; !options.shard && !finished && (partial || loose)) {
+        const FolderNames names = folder_names(dir);
+        if (parse_shard_dir_name(names.itself.filename().string(), named)) {
+            throw OutputExists(dir.string() + " is the folder of shard " + named.spec() + "; continue it with --shard " +
+                               named.spec() + " --out " + names.parent.string());
+        }
     }
     // Without a run there, a file under a name the run writes is someone else's: the run would
     // overwrite it, or leave it beside its results as if it were one of them.
@@ -469,8 +469,8 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
         }
         if (manifest.shard && !options.shard) {
             throw OutputExists(dir.string() + " holds shard " + manifest.shard->spec() +
-                               " of a sweep, finished: merge it with the others (stringbed merge " + parent.string() +
-                               "), or choose a new --out");
+                               " of a sweep, finished: merge it with the others (stringbed merge " +
+                               folder_names(dir).parent.string() + "), or choose a new --out");
         }
         if (manifest.shard != options.shard) {
             const auto run_of = [](const std::optional<Shard>& s) { return s ? "shard " + s->spec() : "the whole sweep"; };

@@ -47,8 +47,6 @@ struct Header {
     }
 };
 
-/// Count, compensated sum and extremes of a stream of doubles; results depend only on the order
-/// of the values, so the same points.csv gives the same bytes.
 /// A compensated (Neumaier) sum, added to in order.
 struct CompensatedSum {
     double sum = 0.0;
@@ -65,6 +63,8 @@ struct CompensatedSum {
     [[nodiscard]] double total() const { return std::isfinite(sum) ? sum + compensation : sum; }
 };
 
+/// Count, compensated sum and extremes of a stream of doubles; results depend only on the order
+/// of the values, so the same points.csv gives the same bytes.
 struct Accumulator {
     long long count = 0;
     CompensatedSum plain;

@@ -28,17 +28,6 @@ TEST_CASE("parse_double reads the whole cell, and only a number")
     }
 }
 
-TEST_CASE("parse_integer reads decimal integers only")
-{
-    CHECK(parse_integer("-42") == -42);
-    CHECK(parse_integer("0") == 0);
-    CHECK(parse_integer("9223372036854775807") == std::numeric_limits<long long>::max());
-    for (const char* cell : {"", "1.0", "1e3", "+3", " 3", "3 ", "9223372036854775808", "x"}) {
-        INFO(cell);
-        CHECK_FALSE(parse_integer(cell).has_value());
-    }
-}
-
 TEST_CASE("a locale with a decimal comma does not change what a cell reads as")
 {
     // de_DE may not be installed; the "C" locale is then all there is, and the check still holds.

@@ -5,6 +5,7 @@
 #include "sweeps/config/config.hpp"
 #include "sweeps/io/row.hpp"
 #include "sweeps/io/csv.hpp"
+#include "sweeps/run/runner.hpp"
 #include "tests/support/csv_records.hpp"
 #include "tests/support/scratch_dir.hpp"
 
@@ -32,6 +33,18 @@ inline constexpr const char* small_sweep = R"json({
               { "path": "scene.load.force_N", "values": [40.0, 80.0, 5000.0] } ]
   }
 })json";
+
+/// Runs shard K of N of `config` into DIR/shard-K-of-N on two threads (`resume`: as --resume).
+inline RunSummary run_shard(const Config& config, const std::filesystem::path& dir, std::size_t k, std::size_t n,
+                            bool resume = false)
+{
+    RunOptions options;
+    options.out_dir = dir;
+    options.jobs = 2;
+    options.shard = Shard{k, n};
+    options.resume = resume;
+    return run_sweep(config, options);
+}
 
 inline Config small_config(std::vector<std::string> sets = {})
 {

@@ -16,15 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void run_shard(const Config& config, const fs::path& dir, std::size_t k, std::size_t n)
-{
-    RunOptions options;
-    options.out_dir = dir;
-    options.jobs = 2;
-    options.shard = Shard{k, n};
-    run_sweep(config, options);
-}
-
 std::string merge_error(const fs::path& dir)
 {
     try {

@@ -346,11 +346,7 @@ TEST_CASE("a shard's folder resumes as that shard only")
 {
     const Config config = small_config();
     ScratchDir dir;
-    RunOptions shard;
-    shard.out_dir = dir.path();
-    shard.jobs = 2;
-    shard.shard = Shard{0, 3};
-    run_sweep(config, shard);
+    run_shard(config, dir.path(), 0, 3);
     const fs::path folder = dir / "shard-0-of-3";
     const std::string before = read_text(folder / "points.csv");
     // As a whole run: its third of the points would pass for the sweep.
@@ -375,8 +371,7 @@ TEST_CASE("a shard's folder resumes as that shard only")
     CHECK_THROWS_AS(sweep_into(config, dir / "latest", 2, true), OutputExists);
     CHECK(read_text(partial_path(folder, "points.csv")) == before);
     // As the shard it is, it finishes.
-    shard.resume = true;
-    CHECK(run_sweep(config, shard).points == 6);
+    CHECK(run_shard(config, dir.path(), 0, 3, true).points == 6);
     CHECK(read_text(folder / "points.csv") == before);
     // A finished shard moved elsewhere is not the whole sweep either.
     ScratchDir moved;

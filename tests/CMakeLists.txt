@@ -1,12 +1,25 @@
 include(doctest)
 
+# The test code is compiled with less optimization than the build type's: the libraries it drives
+# keep theirs, and the suite builds faster (test_manifest.cpp: 10.3 s of CPU at -O1 against 14.6 s
+# at -O3). A Debug tree keeps -O0; the sanitized trees pass -O0 (tests/sanitizers/run_sanitized.sh).
+set(STRINGBED_TEST_OPTIMIZATION "-O1" CACHE STRING
+    "Optimization flag of the test code (not of the libraries it tests) outside Debug builds")
+function(stringbed_test_optimization target)
+  if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+    target_compile_options(${target} PRIVATE ${STRINGBED_TEST_OPTIMIZATION})
+  endif()
+endfunction()
+
 add_library(stringbed_doctest_main OBJECT support/doctest_main.cpp)
 target_link_libraries(stringbed_doctest_main PUBLIC doctest::doctest)
+stringbed_test_optimization(stringbed_doctest_main)
 
 # One doctest executable per test kind and area, each test case registered with CTest.
 function(stringbed_add_tests name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:stringbed_doctest_main>)
   target_link_libraries(${name} PRIVATE doctest::doctest stringbed_warnings)
+  stringbed_test_optimization(${name})
   target_compile_definitions(${name} PRIVATE STRINGBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # A name the filter does not match (ctest splits a name at ';') would run no test case and pass.
   doctest_discover_tests(${name} ADD_LABELS 1

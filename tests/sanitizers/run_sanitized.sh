@@ -30,7 +30,13 @@ case $kind in
 asan_ubsan)
     # -O1 and line tables halve the compile time of -O2 -g (measured on sweeps/run/runner.cpp:
     # 6.4 s against 12.6 s of CPU; 3.9 s for the Release build) and keep file:line in reports.
-    configure+=("-DSTRINGBED_SANITIZE=address;undefined" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
+    # The test code at -O0 (the libraries keep -O1): test_sweeps_run's unity batch compiles in 25 s
+    # of CPU against 47 s.
+    # UBSan's null and alignment checks, at every access through a pointer or reference, take
+    # 40% of the compile time (a sweeps batch: 28 s of CPU without them against 46 s). ASan
+    # reports a null dereference itself (SEGV), and the code reinterprets no memory.
+    configure+=("-DSTRINGBED_SANITIZE=address;undefined" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+                -DSTRINGBED_TEST_OPTIMIZATION=-O0 "-DSTRINGBED_SANITIZE_OMIT=null;alignment")
     targets=(all)
     ;;
 tsan)

@@ -20,6 +20,7 @@ function(stringbed_add_tests name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:stringbed_doctest_main>)
   target_link_libraries(${name} PRIVATE doctest::doctest stringbed_warnings)
   stringbed_test_optimization(${name})
+  set_property(GLOBAL APPEND PROPERTY STRINGBED_DOCTEST_PROGRAMS ${name})
   target_compile_definitions(${name} PRIVATE STRINGBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # A name the filter does not match (ctest splits a name at ';') would run no test case and pass.
   doctest_discover_tests(${name} ADD_LABELS 1
@@ -50,3 +51,9 @@ add_subdirectory(convergence)
 foreach(kind layout cli schema reference stability bad_inputs faults slurm plot fuzz sanitizers)
   add_subdirectory(${kind})
 endforeach()
+
+# The doctest programs' paths, one a line, for the sanitized trees, which run each whole.
+get_property(programs GLOBAL PROPERTY STRINGBED_DOCTEST_PROGRAMS)
+list(TRANSFORM programs REPLACE "(.+)" "$<TARGET_FILE:\\1>")
+list(JOIN programs "\n" lines)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/tests/doctest-programs.txt CONTENT "${lines}\n")

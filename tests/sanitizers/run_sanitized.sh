@@ -3,7 +3,8 @@
 # Usage: run_sanitized.sh asan_ubsan|tsan SOURCE_DIR BUILD_DIR
 #
 #   asan_ubsan  address + undefined (GCC), the whole suite except the nested sanitizer, fuzz and
-#               Slurm tests and those that run no C++ code (labels plot, schema)
+#               Slurm tests and those that run no C++ code (labels plot, schema, layout): each
+#               doctest program whole, then the tests that scripts run (every one has a label)
 #   tsan        thread (clang, for the full function names tsan.supp matches): tsan_probe, the
 #               runner's unit tests and the cli tests
 #
@@ -50,7 +51,10 @@ tsan)
     printf '#!/bin/sh\nexec %s "$@" 2>/dev/null\n' "$symbolizer" >"$build_dir/symbolizer/llvm-symbolizer"
     chmod +x "$build_dir/symbolizer/llvm-symbolizer"
     symbolizer=$build_dir/symbolizer/llvm-symbolizer
-    configure+=(-DSTRINGBED_SANITIZE=thread "-DCMAKE_CXX_COMPILER=$clang")
+    # -O1 and line tables: 11% less compile time than -O2 -g, and still the full function names
+    # (tsan_probe checks that the suppressions match).
+    configure+=(-DSTRINGBED_SANITIZE=thread "-DCMAKE_CXX_COMPILER=$clang"
+                "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG")
     targets=(stringbed test_sweeps_run tsan_probe)
     ;;
 *)
@@ -102,8 +106,14 @@ start=$(now)
 status=0
 case $kind in
 asan_ubsan)
+    # The doctest programs whole, two at a time, each in its folder as under ctest: one process a
+    # program rather than one a test case (55 s against 34 s on two cores, the sanitizers' start-up
+    # being paid once a process). Then the tests run by scripts, all of which carry a label.
+    xargs -d '\n' -P2 -I{} bash -c 'cd "$(dirname "$1")" && "$1" >"$1.sanitized.log" 2>&1 ||
+        { tail -30 "$1.sanitized.log"; echo "FAIL: $1 (log: $1.sanitized.log)"; exit 1; }' _ {} \
+        <"$build_dir/tests/doctest-programs.txt" >&2 || status=1
     ctest --test-dir "$build_dir" -j2 --timeout 300 --output-on-failure \
-          -E '^(sanitizers|fuzz|slurm)\.' -LE '^(plot|schema|layout)$' || status=$?
+          -L . -LE '^(sanitizers|fuzz|slurm|plot|schema|layout)$' || status=$?
     ;;
 tsan)
     # The suppressions must leave a real race reported and hide the TBB hand-offs.

@@ -122,6 +122,24 @@ run_sweep() {
         END { printf "%.3f %.3f %d %.3f\n", wall, user + sys, rss, balance }' "$tv"
 }
 
+# run_pair POINTS TAG: two 1-job sweeps at once, as separate processes; prints the later one's wall
+# time. 2 x (1-job wall) / this is the speed-up this machine gives two independent processes
+# right now, the bound for what two threads of one process can reach.
+run_pair() {
+    local cfg="$work/sweep-$1.json" a b pids=()
+    [[ -f $cfg ]] || write_config "$1" "$cfg"
+    rm -rf "$work/out-$2-a" "$work/out-$2-b"
+    for side in a b; do
+        /usr/bin/time -f '%e' -o "$work/time-$2-$side.txt" "$build/tools/stringbed/stringbed" run "$cfg" \
+            --out "$work/out-$2-$side" --jobs 1 --max-points 200000 --allow-large >"$work/run-$2-$side.log" 2>&1 &
+        pids+=($!)
+    done
+    if ! wait "${pids[0]}" || ! wait "${pids[1]}"; then
+        say "stringbed run failed ($1 points, a pair of 1-job runs)"; return 1
+    fi
+    a=$(tail -1 "$work/time-$2-a.txt"); b=$(tail -1 "$work/time-$2-b.txt")
+    awk -v a="$a" -v b="$b" 'BEGIN { print (a > b) ? a : b }'
+}
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 row() { printf '%s\t%s\t%s\t%s\n' "$@" >>"$work/table.tsv"; }
@@ -131,7 +149,7 @@ if ((sweep)); then
     say "running sweeps with stringbed (1,000 and 100,000 points at 1 and 2 jobs, $sweep_repeats repeats)"
     big=100000 small=1000
     : >"$work/walls-1" ; : >"$work/walls-2" ; : >"$work/cpus-1" ; : >"$work/cpus-2"
-    : >"$work/rss-big-1" ; : >"$work/rss-big-2" ; : >"$work/balance-2"
+    : >"$work/rss-big-1" ; : >"$work/rss-big-2" ; : >"$work/balance-2" ; : >"$work/walls-pair"
     for ((r = 1; r <= sweep_repeats; ++r)); do
         for jobs in 1 2; do  # alternating, so that both see the same machine
             res=$(run_sweep $big $jobs "big-$jobs-$r") || exit 1
@@ -139,6 +157,7 @@ if ((sweep)); then
             echo "$wall" >>"$work/walls-$jobs"; echo "$cpu" >>"$work/cpus-$jobs"; echo "$rss" >>"$work/rss-big-$jobs"
             echo "$balance" >>"$work/balance-$jobs"
         done
+        run_pair $big "pair-$r" >>"$work/walls-pair" || exit 1
     done
     res=$(run_sweep $small 1 "small-1") || exit 1
     read -r _ _ rss_small_1 <<<"$res"
@@ -147,10 +166,11 @@ if ((sweep)); then
     wall1=$(median <"$work/walls-1"); wall2=$(median <"$work/walls-2")
     cpu1=$(median <"$work/cpus-1"); cpu2=$(median <"$work/cpus-2")
     balance2=$(median <"$work/balance-2")
+    wall_pair=$(median <"$work/walls-pair")
     rss_big_1=$(sort -n "$work/rss-big-1" | tail -1); rss_big_2=$(sort -n "$work/rss-big-2" | tail -1)
 
     row "[sweep: stringbed run, 16x19 rectangle, normal load, medians of $sweep_repeats runs]" "" "" ""
-    awk -v p=$big -v w1="$wall1" -v w2="$wall2" -v c1="$cpu1" -v c2="$cpu2" -v b2="$balance2" \
+    awk -v p=$big -v w1="$wall1" -v w2="$wall2" -v c1="$cpu1" -v c2="$cpu2" -v b2="$balance2" -v wp="$wall_pair" \
         -v rb1="$rss_big_1" -v rb2="$rss_big_2" -v rs1="$rss_small_1" -v rs2="$rss_small_2" '
         function verdict(ok) { return ok ? "PASS" : "FAIL" }
         BEGIN {
@@ -159,6 +179,7 @@ if ((sweep)); then
             print "throughput, 1 job (100,000 points)", sprintf("%.0f points/s (%.2f s)", p / w1, w1), "", ""
             print "throughput, 2 jobs (100,000 points)", sprintf("%.0f points/s (%.2f s)", p / w2, w2), "", ""
             print "speed-up 2 jobs / 1 job (wall clock)", sprintf("%.2f", s), ">= 1.8", verdict(s >= 1.8)
+            print "the machine: two independent 1-job runs at once, 2 x 1 job / their wall", sprintf("%.2f", 2 * w1 / wp), "", ""
             print "CPU time per point, 1 job / 2 jobs", sprintf("%.1f us / %.1f us", c1 / p * 1e6, c2 / p * 1e6), "", ""
             print "2 jobs: total CPU / busiest thread (idle-machine bound)", sprintf("%.2f", b2), "", ""
             print "max RSS, 1 job: 1,000 / 100,000 points", sprintf("%.1f / %.1f MiB", rs1 / 1024, rb1 / 1024), "", ""

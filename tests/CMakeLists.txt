@@ -6,9 +6,7 @@ include(doctest)
 set(STRINGBED_TEST_OPTIMIZATION "-O1" CACHE STRING
     "Optimization flag of the test code (not of the libraries it tests) outside Debug builds")
 function(stringbed_test_optimization target)
-  if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-    target_compile_options(${target} PRIVATE ${STRINGBED_TEST_OPTIMIZATION})
-  endif()
+  target_compile_options(${target} PRIVATE $<$<NOT:$<CONFIG:Debug>>:${STRINGBED_TEST_OPTIMIZATION}>)
 endfunction()
 
 add_library(stringbed_doctest_main OBJECT support/doctest_main.cpp)

@@ -2,9 +2,10 @@ include(doctest)
 
 # The test code is compiled with less optimization than the build type's: the libraries it drives
 # keep theirs, and the suite builds faster (test_manifest.cpp: 10.3 s of CPU at -O1 against 14.6 s
-# at -O3). A Debug tree keeps -O0; the sanitized trees pass -O0 (tests/sanitizers/run_sanitized.sh).
+# at -O3). A Debug tree keeps -O0; the address-sanitized tree passes -O0
+# (tests/sanitizers/run_sanitized.sh).
 set(STRINGBED_TEST_OPTIMIZATION "-O1" CACHE STRING
-    "Optimization flag of the test code (not of the libraries it tests) outside Debug builds")
+    "One optimization flag for the test code (not for the libraries it tests) outside Debug builds")
 function(stringbed_test_optimization target)
   target_compile_options(${target} PRIVATE $<$<NOT:$<CONFIG:Debug>>:${STRINGBED_TEST_OPTIMIZATION}>)
 endfunction()
@@ -50,8 +51,15 @@ foreach(kind layout cli schema reference stability bad_inputs faults slurm plot 
   add_subdirectory(${kind})
 endforeach()
 
-# The doctest programs' paths, one a line, for the sanitized trees, which run each whole.
+# The doctest programs' paths, one a line, for the address-sanitized tree, which runs each whole
+# (a multi-config tree gets one file per configuration).
 get_property(programs GLOBAL PROPERTY STRINGBED_DOCTEST_PROGRAMS)
 list(TRANSFORM programs REPLACE "(.+)" "$<TARGET_FILE:\\1>")
 list(JOIN programs "\n" lines)
-file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/tests/doctest-programs.txt CONTENT "${lines}\n")
+get_property(multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+if(multi_config)
+  set(programs_file doctest-programs-$<CONFIG>.txt)
+else()
+  set(programs_file doctest-programs.txt)
+endif()
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/tests/${programs_file} CONTENT "${lines}\n")

@@ -7,8 +7,9 @@
 # Configures and builds the `bench` preset (build/bench: STRINGBED_BENCHMARKS=ON, no tests), runs
 # stringbed_bench (Google Benchmark; flags after the script's own are passed to it, e.g.
 # --benchmark_repetitions=15), then runs a throwaway sweep with the stringbed executable under GNU
-# time at 1 and 2 jobs and at 1,000 and 100,000 points (--no-engine: the sweep part only, a
-# minute or two, to be run when the machine is least loaded). The raw benchmark output is kept in
+# time at 1 and 2 jobs and at 1,000 and 100,000 points, and as two 1-job runs at once (the
+# machine's own speed-up for two processes; --no-engine: the sweep part only, a minute or two, to
+# be run when the machine is least loaded). The raw benchmark output is kept in
 # build/bench/bench-engine.log.
 set -euo pipefail
 
@@ -23,7 +24,7 @@ while (($#)); do
         --no-sweep) sweep=0 ;;
         --no-engine) engine=0 ;;
         --sweep-repeats) sweep_repeats=$2; shift ;;
-        -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
         *) bench_flags+=("$1") ;;
     esac
     shift
@@ -126,7 +127,7 @@ run_sweep() {
 # time. 2 x (1-job wall) / this is the speed-up this machine gives two independent processes
 # right now, the bound for what two threads of one process can reach.
 run_pair() {
-    local cfg="$work/sweep-$1.json" a b pids=()
+    local cfg="$work/sweep-$1.json" a b side failed=0 pids=()
     [[ -f $cfg ]] || write_config "$1" "$cfg"
     rm -rf "$work/out-$2-a" "$work/out-$2-b"
     for side in a b; do
@@ -134,8 +135,11 @@ run_pair() {
             --out "$work/out-$2-$side" --jobs 1 --max-points 200000 --allow-large >"$work/run-$2-$side.log" 2>&1 &
         pids+=($!)
     done
-    if ! wait "${pids[0]}" || ! wait "${pids[1]}"; then
-        say "stringbed run failed ($1 points, a pair of 1-job runs)"; return 1
+    wait "${pids[0]}" || failed=1
+    wait "${pids[1]}" || failed=1
+    if ((failed)); then
+        say "stringbed run failed ($1 points, a pair of 1-job runs):"
+        tail -5 "$work/run-$2-a.log" "$work/run-$2-b.log" >&2; return 1
     fi
     a=$(tail -1 "$work/time-$2-a.txt"); b=$(tail -1 "$work/time-$2-b.txt")
     awk -v a="$a" -v b="$b" 'BEGIN { print (a > b) ? a : b }'

@@ -34,8 +34,9 @@ asan_ubsan)
     # The test code at -O0 (the libraries keep -O1): test_sweeps_run's unity batch compiles in 25 s
     # of CPU against 47 s.
     # UBSan's null and alignment checks, at every access through a pointer or reference, take
-    # 40% of the compile time (a sweeps batch: 28 s of CPU without them against 46 s). ASan
-    # reports a null dereference itself (SEGV), and the code reinterprets no memory.
+    # 40% of the compile time (a sweeps batch: 28 s of CPU without them against 46 s). ASan still
+    # reports a null pointer that is dereferenced (SEGV), though not a null reference bound or a
+    # member function called on null without a dereference; the code reinterprets no memory.
     configure+=("-DSTRINGBED_SANITIZE=address;undefined" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
                 -DSTRINGBED_TEST_OPTIMIZATION=-O0 "-DSTRINGBED_SANITIZE_OMIT=null;alignment")
     targets=(all)
@@ -51,8 +52,9 @@ tsan)
     printf '#!/bin/sh\nexec %s "$@" 2>/dev/null\n' "$symbolizer" >"$build_dir/symbolizer/llvm-symbolizer"
     chmod +x "$build_dir/symbolizer/llvm-symbolizer"
     symbolizer=$build_dir/symbolizer/llvm-symbolizer
-    # -O1 and line tables: 11% less compile time than -O2 -g, and still the full function names
-    # (tsan_probe checks that the suppressions match).
+    # -O1 and line tables: 11% less compile time than -O2 -g (the largest batch, 23.5 s of CPU
+    # against 26.5 s), and still the full names of the frames that are not inlined, which is
+    # where the suppressions' TBB filters are (tsan_probe checks that they still match).
     configure+=(-DSTRINGBED_SANITIZE=thread "-DCMAKE_CXX_COMPILER=$clang"
                 "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG")
     targets=(stringbed test_sweeps_run tsan_probe)
@@ -107,11 +109,21 @@ status=0
 case $kind in
 asan_ubsan)
     # The doctest programs whole, two at a time, each in its folder as under ctest: one process a
-    # program rather than one a test case (55 s against 34 s on two cores, the sanitizers' start-up
-    # being paid once a process). Then the tests run by scripts, all of which carry a label.
-    xargs -d '\n' -P2 -I{} bash -c 'cd "$(dirname "$1")" && "$1" >"$1.sanitized.log" 2>&1 ||
-        { tail -30 "$1.sanitized.log"; echo "FAIL: $1 (log: $1.sanitized.log)"; exit 1; }' _ {} \
-        <"$build_dir/tests/doctest-programs.txt" >&2 || status=1
+    # program rather than one a test case (34 s against 55 s on two cores, the sanitizers' start-up
+    # being paid once a process). A sanitizer error stops the program's remaining test cases.
+    programs=$build_dir/tests/doctest-programs.txt
+    xargs -d '\n' -P2 -I{} bash -c 'cd "$(dirname "$1")" && timeout 300 "$1" >"$1.sanitized.log" 2>&1 ||
+        { code=$?; tail -30 "$1.sanitized.log"; echo "FAIL: $1 (exit $code; log: $1.sanitized.log)"; exit 1; }' _ {} \
+        <"$programs" >&2 || status=1
+    # Then the tests that scripts run, every one of which has a label; a test with none that is not
+    # a doctest case would be left out here, so it fails this test instead.
+    unlabeled=$(ctest --test-dir "$build_dir" --show-only=json-v1 -LE . | python3 -c '
+import json, sys
+programs = set(open(sys.argv[1]).read().splitlines())
+for test in json.load(sys.stdin)["tests"]:
+    if test.get("command", [""])[0] not in programs:
+        print(test["name"])' "$programs") || fail "could not list the tests"
+    [[ -z $unlabeled ]] || { echo "tests without a label, not run under the sanitizer: $unlabeled" >&2; status=1; }
     ctest --test-dir "$build_dir" -j2 --timeout 300 --output-on-failure \
           -L . -LE '^(sanitizers|fuzz|slurm|plot|schema|layout)$' || status=$?
     ;;

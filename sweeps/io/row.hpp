@@ -46,6 +46,18 @@ inline constexpr std::array<std::string_view, 9> field_columns{
 inline constexpr std::array<std::string_view, 4> curve_columns{"point", "step", "force_N",
                                                                "deflection_mm"};
 
+/// Which of an ok point's field.csv and curve.csv rows are missing, given how many each file holds
+/// for it: a point whose scene asks for an output writes one field row per crossing and at least
+/// one curve row (the field first when both are short). Resume and merge judge kept rows by it.
+enum class MissingRows { none, field, curve };
+[[nodiscard]] inline MissingRows missing_rows(bool wants_field, bool wants_curve, std::size_t crossings,
+                                              std::size_t field_rows, std::size_t curve_rows)
+{
+    if (wants_field && field_rows != crossings) return MissingRows::field;
+    if (wants_curve && curve_rows == 0) return MissingRows::curve;
+    return MissingRows::none;
+}
+
 /// The stems of the CSV files a run writes itself (STEM.csv), which no table may take.
 inline constexpr std::array<std::string_view, 4> run_file_stems{"points", "summary", "field", "curve"};
 

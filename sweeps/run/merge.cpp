@@ -42,6 +42,8 @@ public:
     [[nodiscard]] const std::vector<std::string>& row() const { return m_row; }
     [[nodiscard]] const fs::path& file() const { return m_file; }
     [[nodiscard]] long line() const { return m_reader.line(); }
+    /// "FILE:N", the file and its current line, for messages.
+    [[nodiscard]] std::string where() const { return m_file.string() + ":" + std::to_string(line()); }
     void advance() { m_has = read(m_row); }
 
 private:
@@ -55,8 +57,7 @@ private:
             throw MergeError(error.where(m_file.string()));
         }
         if (m_reader.last_unterminated()) {
-            throw MergeError(m_file.string() + ":" + std::to_string(m_reader.line()) +
-                             " is cut short (no line break at the end of the file)");
+            throw MergeError(where() + " is cut short (no line break at the end of the file)");
         }
         return true;
     }
@@ -203,12 +204,12 @@ std::vector<std::uint32_t> merge_rows(const fs::path& dir, const std::vector<Sha
         while (reader != nullptr && reader->has_row()) {
             std::size_t row_point = 0;
             if (reader->row().size() != header.size() || !parse_index(reader->row()[0], row_point)) {
-                throw MergeError(reader->file().string() + ":" + std::to_string(reader->line()) +
+                throw MergeError(reader->where() +
                                  ": malformed row");
             }
             if (row_point != point) {
                 if (row_point < point || row_point % n != point % n) {
-                    throw MergeError(reader->file().string() + ":" + std::to_string(reader->line()) +
+                    throw MergeError(reader->where() +
                                      ": point " + std::to_string(row_point) + " out of order or not this shard's");
                 }
                 break;
@@ -220,7 +221,7 @@ std::vector<std::uint32_t> merge_rows(const fs::path& dir, const std::vector<Sha
     }
     for (const auto& reader : readers) {
         if (reader && reader->has_row()) {
-            throw MergeError(reader->file().string() + ":" + std::to_string(reader->line()) +
+            throw MergeError(reader->where() +
                              ": rows beyond the sweep's points");
         }
     }
@@ -374,7 +375,7 @@ MergeSummary merge_shards(const fs::path& dir)
     out.append(csv_row(header));
     for (std::size_t point = 0; point < total; ++point) {
         ShardReader& reader = *readers[point % n];
-        const std::string where = reader.file().string() + ":" + std::to_string(reader.line());
+        const std::string where = reader.where();
         if (!reader.has_row()) {
             throw MergeError(reader.file().string() + ": point " + std::to_string(point) + " is missing");
         }
@@ -397,8 +398,8 @@ MergeSummary merge_shards(const fs::path& dir)
         }
         if (row[status_column] == "ok") {
             // A shard that finished wrote every field and curve row its ok points ask for (its
-            // checked scene, defaults filled, says which): one field row per crossing, at least one
-            // curve row. Fewer means a file lost or cut since.
+            // checked scene, defaults filled, says which; missing_rows). Fewer means a file lost
+            // or cut since.
             expansion.point_into(point, scene);
             std::size_t crossings = 0;
             (void)parse_index(row[crossings_column], crossings);
@@ -410,12 +411,17 @@ MergeSummary merge_shards(const fs::path& dir)
                                  shard.path.string() + " and run it again with --shard " + Shard{shard.index, n}.spec() +
                                  " --out " + dir.string());
             };
-            if (scene.asks_for("field") && field_rows[point] != crossings) {
+            switch (missing_rows(scene.asks_for("field"), scene.asks_for("curve"), crossings, field_rows[point],
+                                 curve_rows[point])) {
+            case MissingRows::field:
                 lost("field.csv", field_rows[point], "one per crossing (" + std::to_string(crossings) + ")",
                      field_rows[point] < crossings);
-            }
-            if (scene.asks_for("curve") && curve_rows[point] == 0) {
+                break;
+            case MissingRows::curve:
                 lost("curve.csv", 0, "its load curve", true);
+                break;
+            case MissingRows::none:
+                break;
             }
         }
         out.append(csv_row(row));
@@ -426,7 +432,7 @@ MergeSummary merge_shards(const fs::path& dir)
     }
     for (const auto& reader : readers) {
         if (reader->has_row()) {
-            throw MergeError(reader->file().string() + ":" + std::to_string(reader->line()) +
+            throw MergeError(reader->where() +
                              ": rows beyond the sweep's points");
         }
     }

@@ -161,7 +161,7 @@ bool kept_point_requests(const Expansion& expansion, const Shard& shard, std::si
 
 /// How many of the leading `points` (the rows --resume would keep, in order) have all of their
 /// field and curve rows in the partial files. A point writes them when it is ok and its scene
-/// asks: one field row per crossing, at least one curve row. An uninterrupted run leaves them all
+/// asks (missing_rows says how many). An uninterrupted run leaves them all
 /// (they are written before their point's row); a partial file lost or cut short does not, and
 /// the points from the first without its rows on are computed again.
 struct KeptRow {
@@ -207,8 +207,8 @@ std::size_t rows_with_outputs(const fs::path& dir, const Expansion& expansion, c
             const auto it = rows.find(points[j].point);
             return it == rows.end() ? std::size_t{0} : it->second;
         };
-        if ((scene.asks_for("field") && has(field) != points[j].crossings) ||
-            (scene.asks_for("curve") && has(curve) == 0)) {
+        if (missing_rows(scene.asks_for("field"), scene.asks_for("curve"), points[j].crossings, has(field),
+                         has(curve)) != MissingRows::none) {
             return j;
         }
     }

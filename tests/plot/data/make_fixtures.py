@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """Writes the fixtures of the plot test that no stringbed command writes yet.
 
-The run directories oblique/, tension/ and map/ come from `stringbed run CONFIG.json --out NAME`
-on the configs beside this file (summary.csv removed). This script adds:
+The run directories normal/, oblique/, tension/ and map/ come from
+`stringbed run CONFIG.json --out NAME` on the configs beside this file (summary.csv removed).
+This script adds:
 
-- NAME/bed.csv for those three rectangles, in the format of `stringbed bed`: main k at
+- NAME/bed.csv for oblique/, tension/ and map/, in the format of `stringbed bed`: main k at
   x = margin + (k - 1) * spacing from y = 0 to the frame, likewise the crosses, margin = spacing;
 - head/: a 16x19 superellipse head (100 sq in, length/width 1.33, exponent 2.2, the spacings of
   the 16x19-100 preset in docs/rackets.md) with strings ending on the outline, and a made-up

@@ -11,6 +11,7 @@
 #include <cctype>
 #include <exception>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <thread>
@@ -265,6 +266,23 @@ void check_points(const Config& config, std::size_t max_threads, std::vector<Dia
         seen.emplace(point_only.front(), Seen{0, n - 1, false, point_only_message});
         order.push_back(point_only.front());
     }
+    // Whether the base scene, without the sweep, has a problem of this kind itself: one that every
+    // point words alike is then the base's, and its numbers need no point to explain them. One the
+    // sweep brings in (every point sets a bed too small for the load) needs the point.
+    std::optional<std::vector<Diagnostic>> base_problems;
+    const auto in_base = [&](const std::pair<std::string, std::string>& key) {
+        if (!base_problems) {
+            base_problems.emplace();
+            try {
+                (void)to_scene(config.document.at("scene"));
+            } catch (const ConfigError& e) {
+                base_problems = e.diagnostics();
+            }
+        }
+        return std::any_of(base_problems->begin(), base_problems->end(), [&](const Diagnostic& d) {
+            return d.pointer == key.first && kind_of(d.message) == key.second;
+        });
+    };
     std::size_t reported = 0;
     for (const auto& key : order) {
         if (++reported > max_point_problems) {
@@ -276,8 +294,8 @@ void check_points(const Config& config, std::size_t max_threads, std::vector<Dia
         std::string message = s.message;
         // Not a problem of every point, or one the schema found on a point standing for its kind
         // (which says nothing of how many points there are of that kind).
-        // Nor one every point words alike: its numbers are the first point's.
-        if (!expansion.paths().empty() && (s.of_a_kind || s.more + 1 < n || s.varied)) {
+        // Nor one every point words alike that the base scene has too: its numbers are the base's.
+        if (!expansion.paths().empty() && (s.of_a_kind || s.more + 1 < n || s.varied || !in_base(key))) {
             message += " (at point " + std::to_string(s.first);
             const auto values = expansion.values(s.first);
             for (std::size_t k = 0; k < values.size(); ++k)

@@ -210,15 +210,15 @@ std::string error_text(const std::exception& error)
     return error.what();
 }
 
-void create_output_directory(const std::filesystem::path& dir)
+void check_output_directory(const std::filesystem::path& dir)
 {
     // A file where the folder or one of its parents must be, or a symbolic link to nothing: say
     // which, rather than the system's "Not a directory" or "File exists".
     std::error_code error;
     for (std::filesystem::path at = dir; !at.empty(); at = at.parent_path()) {
         const auto refuse = [&](const char* what) {
-            throw IoError(dir.string() + ": cannot create the output directory: " +
-                          (at == dir ? std::string("it is") : at.string() + " is") + what);
+            throw OutputPathUnusable(dir.string() + ": cannot create the output directory: " +
+                                     (at == dir ? std::string("it is") : at.string() + " is") + what);
         };
         const std::filesystem::file_status status = std::filesystem::status(at, error);
         if (!std::filesystem::exists(status) && std::filesystem::is_symlink(std::filesystem::symlink_status(at, error))) {
@@ -234,6 +234,12 @@ void create_output_directory(const std::filesystem::path& dir)
             break;
         }
     }
+}
+
+void create_output_directory(const std::filesystem::path& dir)
+{
+    check_output_directory(dir);
+    std::error_code error;
     std::filesystem::create_directories(dir, error);
     if (error) {
         throw IoError(dir.string() + ": cannot create the output directory: " + error.message());

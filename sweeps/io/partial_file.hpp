@@ -21,6 +21,13 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// The output directory cannot be made because of the path given: it is a file, lies under one,
+/// or is a symbolic link to nothing. A mistake on the command line (exit 2), not a failed write.
+class OutputPathUnusable : public IoError {
+public:
+    using IoError::IoError;
+};
+
 /// One line for what failed: a std::filesystem::filesystem_error as "PATH: REASON" (without the
 /// library's "filesystem error: status:" and brackets), any other exception as its what().
 [[nodiscard]] std::string error_text(const std::exception& error);
@@ -89,7 +96,11 @@ void write_file_aside(const std::filesystem::path& dir, std::string_view name, s
 /// Writes `text` to DIR/.NAME.partial and syncs it, to be published later.
 [[nodiscard]] PartialFile write_synced(const std::filesystem::path& dir, std::string_view name, std::string_view text);
 
-/// Creates `dir` and its parents. Throws IoError with the reason.
+/// Throws OutputPathUnusable when `dir` cannot become a directory (see that class); creates nothing.
+void check_output_directory(const std::filesystem::path& dir);
+
+/// Creates `dir` and its parents. Throws OutputPathUnusable when the path cannot be a directory,
+/// IoError with the system's reason when creating it fails.
 void create_output_directory(const std::filesystem::path& dir);
 
 }  // namespace stringbed::sweeps

@@ -249,15 +249,21 @@ compare_errors)
     ;;
 
 unwritable_output)
+    # An --out that cannot be a folder is a bad option (2); a folder the system fails to make is
+    # a failed write (3).
     echo x >file
-    expect_exit 3 "$stringbed" run --out file/out
+    expect_exit 2 "$stringbed" run --out file/out
     [[ $(wc -l <stderr) == 1 ]] || fail "expected a one-line message, got: $(cat stderr)"
     expect_in stderr "file/out: cannot create the output directory: file is a file, not a directory"
-    expect_exit 3 "$stringbed" run --out file
+    expect_exit 2 "$stringbed" run --out file
     expect_in stderr "file: cannot create the output directory: it is a file, not a directory"
     ln -s nowhere dangling
-    expect_exit 3 "$stringbed" run --out dangling/out
+    expect_exit 2 "$stringbed" run --out dangling/out
     expect_in stderr "dangling/out: cannot create the output directory: dangling is a symbolic link to nothing"
+    # converge refuses it before its study, not after.
+    expect_exit 2 "$stringbed" converge --out file
+    expect_in stderr "file: cannot create the output directory: it is a file, not a directory"
+    [[ ! -s stdout ]] || fail "converge ran its study before refusing --out: $(cat stdout)"
     # A name longer than the file system takes: the path and the reason, not the library's wording.
     long_name=$(printf 'a%.0s' {1..300})
     expect_exit 3 "$stringbed" run --out "$long_name"

@@ -24,6 +24,14 @@ int converge_command(const ConvergeArgs& args) {
     }
     const std::filesystem::path out =
         args.out_dir.empty() ? std::filesystem::path("results/runs") / (config->name + "-converge") : args.out_dir;
+    // Before the study, which takes seconds to minutes: an --out that cannot be a folder is
+    // refused at once (nothing is created until the study's files are written).
+    try {
+        sweeps::check_output_directory(out);
+    } catch (const sweeps::OutputPathUnusable& error) {
+        report_error(error.what());
+        return exit_usage;
+    }
     sweeps::ConvergeStudy study;
     const sweeps::ConvergeOptions options;
     try {
@@ -34,6 +42,9 @@ int converge_command(const ConvergeArgs& args) {
     }
     try {
         sweeps::write_converge(study, config->name + ": stiffness error against time", out);
+    } catch (const sweeps::OutputPathUnusable& error) {  // made a file since the check
+        report_error(error.what());
+        return exit_usage;
     } catch (const std::exception& error) {
         report_error(sweeps::error_text(error));
         return exit_io;

@@ -170,6 +170,9 @@ int run_command(const RunArgs& args)
     } catch (const sweeps::OutputBusy& error) {
         report_error(error.what());
         return exit_usage;
+    } catch (const sweeps::OutputPathUnusable& error) {
+        report_error(error.what());
+        return exit_usage;
     } catch (const std::exception& error) {  // IoError and any other failure to write
         report_error(sweeps::error_text(error));
         return exit_io;

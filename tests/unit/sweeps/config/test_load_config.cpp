@@ -234,6 +234,21 @@ TEST_CASE("whole-scene problems of sweep points are found before anything runs")
       {"path": "scene.bed.mains", "from": 1, "to": 7, "step": 1}]},)"));
     REQUIRE(every.size() == 1);
     CHECK(every[0].message == "main 8 does not exist: the bed has 1 main (at point 0: scene.bed.mains=1; and 6 more points)");
+    // Every point fails alike because the sweep sets the same small bed in all of them: the base
+    // has 16 mains, so the message names the point that has 6.
+    const auto alike = problems_of(specimen(R"("sweep": {"list": [{"scene.bed.mains": 6}],
+      "grid": [{"path": "scene.friction.mu", "values": [0.1, 0.2]}]},)"));
+    REQUIRE(alike.size() == 1);
+    CHECK(alike[0].message ==
+          "main 8 does not exist: the bed has 6 mains (at point 0: scene.bed.mains=6, scene.friction.mu=0.1; "
+          "and 1 more point)");
+    // The same problem in the base itself is the base's: no point is named.
+    const auto base = problems_of(R"({"name": "t",
+      "sweep": {"grid": [{"path": "scene.friction.mu", "values": [0.1, 0.2]}]},
+      "scene": {"bed": {"shape": "rectangle", "mains": 6, "crosses": 16, "main_spacing_mm": 12.0,
+                        "cross_spacing_mm": 12.0}, "load": {"at": {"main": 8, "cross": 8}}}})");
+    REQUIRE(base.size() == 1);
+    CHECK(base[0].message == "main 8 does not exist: the bed has 6 mains");
 }
 
 TEST_CASE("a swept key that a point's shape or load position does not take is refused") {

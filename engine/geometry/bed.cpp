@@ -16,6 +16,8 @@ BedGeometry rectangle_bed(int mains, int crosses, double main_spacing_mm, double
     for (int c = 0; c < crosses; ++c)
         bed.crosses.push_back({margin_y_mm + c * cross_spacing_mm, 0.0, width});
     bed.area_mm2 = width * height;
+    bed.frame_width_mm = width;
+    bed.frame_length_mm = height;
     return bed;
 }
 

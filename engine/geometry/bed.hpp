@@ -33,6 +33,10 @@ struct BedGeometry {
     std::vector<StringLine> mains;
     std::vector<StringLine> crosses;
     double area_mm2 = 0.0;  ///< strung area inside the frame
+    /// The frame's box, from the origin: [0, frame_width_mm] x [0, frame_length_mm] (a rectangle's
+    /// frame; a head's outline touches each side). Zero when the geometry was built by hand.
+    double frame_width_mm = 0.0;
+    double frame_length_mm = 0.0;
 };
 
 /// A rectangular frame: mains `main_spacing_mm` apart, crosses `cross_spacing_mm` apart, the frame

@@ -79,6 +79,8 @@ BedGeometry place_strings(const HeadOutline& outline, const std::vector<double>&
         bed.crosses.push_back({b + e, a - w, a + w});
     }
     bed.area_mm2 = outline_area_mm2(outline);
+    bed.frame_width_mm = outline.width_mm;
+    bed.frame_length_mm = outline.length_mm;
     return bed;
 }
 

@@ -6,6 +6,8 @@
 #include "engine/geometry/bed.hpp"
 #include "engine/geometry/locate.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -55,7 +57,25 @@ Crossing resolve_load_at(const json& at, const BedGeometry& bed, std::vector<Dia
         if (!position) throw std::logic_error("unknown named position \"" + name + "\" (the schema and locate.hpp disagree)");
         found = named_crossing(bed, *position);
     } else {
-        found = nearest_crossing(bed, at.at("x_mm").get<double>(), at.at("y_mm").get<double>());
+        const double x = at.at("x_mm").get<double>(), y = at.at("y_mm").get<double>();
+        // A point off the bed is a slip of the pen (a coordinate from the centre, not from the
+        // frame's corner): its nearest crossing would be an edge one, loaded without a word.
+        const double w = bed.frame_width_mm, l = bed.frame_length_mm;
+        if (w > 0.0 && l > 0.0) {
+            const double slack = 1e-9 * std::max(w, l);  // a point on the frame, up to rounding
+            if (!(x >= -slack && x <= w + slack && y >= -slack && y <= l + slack)) {
+                const auto mm = [](double v) {
+                    char text[32];
+                    std::snprintf(text, sizeof text, "%.6g", v);
+                    return std::string(text);
+                };
+                out.push_back({"/scene/load/at", 0, 0,
+                               "the point (" + mm(x) + ", " + mm(y) + ") mm lies outside the frame, which spans x 0 to " +
+                                   mm(w) + " mm and y 0 to " + mm(l) + " mm"});
+                return {};
+            }
+        }
+        found = nearest_crossing(bed, x, y);
     }
     if (!found) {
         out.push_back({"/scene/load/at", 0, 0, "the bed has no crossing to load"});

@@ -127,10 +127,31 @@ std::string preset_loaded_at(const std::string& at) {
 TEST_CASE("load.at by a point of the bed: the nearest crossing") {
     // Specimen mains at x = 12, 24, ..., crosses at y = 12, 24, ...: (37, 50) is nearest (36, 48).
     CHECK(to_scene(scene_of(specimen("", R"("at": {"x_mm": 37, "y_mm": 50})"))).load.at == Crossing{3, 4});
-    // Far outside the bed it is still the nearest crossing: the top right corner.
-    CHECK(to_scene(scene_of(specimen("", R"("at": {"x_mm": 1000, "y_mm": 1000})"))).load.at == Crossing{16, 16});
+    // In the frame's margin, beyond the last main and cross: the corner crossing.
+    CHECK(to_scene(scene_of(specimen("", R"("at": {"x_mm": 203, "y_mm": 204})"))).load.at == Crossing{16, 16});
+    CHECK(to_scene(scene_of(specimen("", R"("at": {"x_mm": 0, "y_mm": 0})"))).load.at == Crossing{1, 1});
     // Exactly between mains 8 and 9 (x = 102): the tie goes to the lower main.
     CHECK(to_scene(scene_of(specimen("", R"("at": {"x_mm": 102, "y_mm": 96})"))).load.at == Crossing{8, 8});
+}
+
+TEST_CASE("load.at by a point off the bed is refused") {
+    // The specimen's frame is 17 x 12 = 204 mm square from the origin; a point just beyond it,
+    // or one given from the centre (negative), is no point of the bed.
+    for (const char* at : {R"({"x_mm": 1000, "y_mm": 1000})", R"({"x_mm": -20, "y_mm": 50})",
+                           R"({"x_mm": 50, "y_mm": 204.001})"}) {
+        CAPTURE(at);
+        const auto problems = problems_of(specimen("", std::string(R"("at": )") + at));
+        REQUIRE(problems.size() == 1);
+        CHECK(problems[0].pointer == "/scene/load/at");
+        CHECK(contains(problems[0].message, "mm lies outside the frame, which spans x 0 to 204 mm and y 0 to 204 mm"));
+    }
+    CHECK(problems_of(specimen("", R"("at": {"x_mm": -20, "y_mm": 50})"))[0].message ==
+          "the point (-20, 50) mm lies outside the frame, which spans x 0 to 204 mm and y 0 to 204 mm");
+    // On a head the box is the outline's: its corner is in it (the crossing nearest it is loaded),
+    // a point below the throat is not.
+    CHECK(problems_of(preset_loaded_at(R"({"x_mm": 0, "y_mm": 0})")).empty());
+    CHECK(contains(problem_at(problems_of(preset_loaded_at(R"({"x_mm": 122.5, "y_mm": -3})")), "/scene/load/at").message,
+                   "lies outside the frame"));
 }
 
 TEST_CASE("load.at by name: centre, top and bottom") {

@@ -46,15 +46,37 @@ inline constexpr std::array<std::string_view, 9> field_columns{
 inline constexpr std::array<std::string_view, 4> curve_columns{"point", "step", "force_N",
                                                                "deflection_mm"};
 
-/// Which of an ok point's field.csv and curve.csv rows are missing, given how many each file holds
-/// for it: a point whose scene asks for an output writes one field row per crossing and at least
-/// one curve row (the field first when both are short). Resume and merge judge kept rows by it.
+/// One point's curve.csv rows as read back, in file order. The curve is whole when its steps
+/// run 0, 1, 2, ... without a gap and the last is at the scene's full force: every method's curve
+/// of an ok point ends at full load (the force is the load fraction times F, and the last
+/// fraction is exactly 1), so a curve cut short or missing a row is told from a whole one.
+struct CurveTally {
+    std::size_t rows = 0;
+    bool in_order = true;
+    double last_force_N = 0.0;
+
+    /// A row's step and force, as parsed (nullopt when a cell is not a number).
+    void add(std::optional<double> step, std::optional<double> force_N)
+    {
+        in_order = in_order && step && force_N && *step == static_cast<double>(rows);
+        last_force_N = force_N.value_or(0.0);
+        ++rows;
+    }
+    [[nodiscard]] bool whole(double full_force_N) const
+    {
+        return rows > 0 && in_order && last_force_N == full_force_N;
+    }
+};
+
+/// Which of an ok point's field.csv and curve.csv rows are missing: a point whose scene asks for
+/// an output writes one field row per crossing and a whole curve (CurveTally; the field first
+/// when both are short). Resume and merge judge kept rows by it.
 enum class MissingRows { none, field, curve };
 [[nodiscard]] inline MissingRows missing_rows(bool wants_field, bool wants_curve, std::size_t crossings,
-                                              std::size_t field_rows, std::size_t curve_rows)
+                                              std::size_t field_rows, bool curve_whole)
 {
     if (wants_field && field_rows != crossings) return MissingRows::field;
-    if (wants_curve && curve_rows == 0) return MissingRows::curve;
+    if (wants_curve && !curve_whole) return MissingRows::curve;
     return MissingRows::none;
 }
 

@@ -3,6 +3,7 @@
 #include "../config/schema.hpp"
 #include "../config/expand.hpp"
 #include "../io/csv.hpp"
+#include "../io/parse.hpp"
 #include "manifest.hpp"
 #include "../io/partial_file.hpp"
 #include "prefix_scan.hpp"
@@ -181,9 +182,12 @@ private:
 };
 
 /// field.csv or curve.csv: each point's rows come from the shard that owns the point. Returns
-/// how many rows each point has (all zero when no shard has the file).
+/// how many rows each point has (all zero when no shard has the file); `take(point, row)` sees
+/// each row as it is merged.
+template <typename Take>
 std::vector<std::uint32_t> merge_rows(const fs::path& dir, const std::vector<ShardDir>& shards, const char* name,
-                                      const std::vector<std::string>& header, std::size_t total, Staged& staged)
+                                      const std::vector<std::string>& header, std::size_t total, Staged& staged,
+                                      Take&& take)
 {
     std::vector<std::uint32_t> rows_of(total, 0);
     const bool any = std::any_of(shards.begin(), shards.end(),
@@ -215,6 +219,7 @@ std::vector<std::uint32_t> merge_rows(const fs::path& dir, const std::vector<Sha
                 break;
             }
             out.append(csv_row(reader->row()));
+            take(point, reader->row());
             ++rows_of[point];
             reader->advance();
         }
@@ -361,8 +366,14 @@ MergeSummary merge_shards(const fs::path& dir)
     create_output_directory(dir);
 
     Staged staged;
-    const std::vector<std::uint32_t> field_rows = merge_rows(dir, shards, "field.csv", header_of(field_columns), total, staged);
-    const std::vector<std::uint32_t> curve_rows = merge_rows(dir, shards, "curve.csv", header_of(curve_columns), total, staged);
+    const std::vector<std::uint32_t> field_rows = merge_rows(dir, shards, "field.csv", header_of(field_columns), total,
+                                                             staged, [](std::size_t, const std::vector<std::string>&) {});
+    std::vector<CurveTally> curves(total);
+    const std::vector<std::uint32_t> curve_rows =
+        merge_rows(dir, shards, "curve.csv", header_of(curve_columns), total, staged,
+                   [&](std::size_t point, const std::vector<std::string>& row) {
+                       curves[point].add(parse_double(row[1]), parse_double(row[2]));
+                   });
     const std::size_t crossings_column =
         static_cast<std::size_t>(std::find(header.begin(), header.end(), "crossings") - header.begin());
     Expansion::Point scene;
@@ -411,14 +422,18 @@ MergeSummary merge_shards(const fs::path& dir)
                                  shard.path.string() + " and run it again with --shard " + Shard{shard.index, n}.spec() +
                                  " --out " + dir.string());
             };
+            const double force_N = scene.scene.at("load").at("force_N").get<double>();
             switch (missing_rows(scene.asks_for("field"), scene.asks_for("curve"), crossings, field_rows[point],
-                                 curve_rows[point])) {
+                                 curves[point].whole(force_N))) {
             case MissingRows::field:
                 lost("field.csv", field_rows[point], "one per crossing (" + std::to_string(crossings) + ")",
                      field_rows[point] < crossings);
                 break;
             case MissingRows::curve:
-                lost("curve.csv", 0, "its load curve", true);
+                lost("curve.csv", curve_rows[point],
+                     "its whole load curve (steps from 0 without a gap, the last at its full force, " +
+                         format_number(force_N) + " N)",
+                     true);
                 break;
             case MissingRows::none:
                 break;

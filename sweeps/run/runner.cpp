@@ -5,6 +5,7 @@
 #include "prefix_scan.hpp"
 #include "../table/aggregate.hpp"
 #include "../io/csv.hpp"
+#include "../io/parse.hpp"
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -176,11 +177,10 @@ std::size_t rows_with_outputs(const fs::path& dir, const Expansion& expansion, c
         return 0;
     }
     const std::size_t last = points.back().point;
-    // Rows per point in each partial file, over its prefix through the last kept point.
-    auto rows_per_point = [&](const char* name, const std::vector<std::string>& header) {
-        std::map<std::size_t, std::size_t> rows;
+    // Each point's rows in a partial file, over its prefix through the last kept point.
+    auto for_each_row = [&](const char* name, const std::vector<std::string>& header, auto&& take) {
         if (!fs::exists(partial_path(dir, name))) {
-            return rows;
+            return;
         }
         std::size_t previous = 0;
         (void)scan_prefix(partial_path(dir, name), header, [&](const std::vector<std::string>& row) {
@@ -190,25 +190,29 @@ std::size_t rows_with_outputs(const fs::path& dir, const Expansion& expansion, c
                 return false;
             }
             previous = point;
-            ++rows[point];
+            take(point, row);
             return true;
         });
-        return rows;
     };
-    const auto field = rows_per_point(field_name, header_of(field_columns));
-    const auto curve = rows_per_point(curve_name, header_of(curve_columns));
+    std::map<std::size_t, std::size_t> field;
+    std::map<std::size_t, CurveTally> curve;
+    for_each_row(field_name, header_of(field_columns),
+                 [&](std::size_t point, const std::vector<std::string>&) { ++field[point]; });
+    for_each_row(curve_name, header_of(curve_columns), [&](std::size_t point, const std::vector<std::string>& row) {
+        curve[point].add(parse_double(row[1]), parse_double(row[2]));
+    });
     Expansion::Point scene;
     for (std::size_t j = 0; j < points.size(); ++j) {
         if (!points[j].ok) {
             continue;  // a failed point writes neither
         }
         expansion.point_into(points[j].point, scene);  // an ok point's scene was built
-        const auto has = [&](const std::map<std::size_t, std::size_t>& rows) {
-            const auto it = rows.find(points[j].point);
-            return it == rows.end() ? std::size_t{0} : it->second;
-        };
-        if (missing_rows(scene.asks_for("field"), scene.asks_for("curve"), points[j].crossings, has(field),
-                         has(curve)) != MissingRows::none) {
+        const auto rows = field.find(points[j].point);
+        const auto tally = curve.find(points[j].point);
+        const bool curve_whole =
+            tally != curve.end() && tally->second.whole(scene.scene.at("load").at("force_N").get<double>());
+        if (missing_rows(scene.asks_for("field"), scene.asks_for("curve"), points[j].crossings,
+                         rows == field.end() ? 0 : rows->second, curve_whole) != MissingRows::none) {
             return j;
         }
     }

@@ -319,8 +319,20 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
         const fs::path curve = dir / "shard-0-of-2" / "curve.csv";
         const std::string curve_text = read_text(curve);
         std::ofstream(curve, std::ios::binary) << curve_text.substr(0, curve_text.find('\n') + 1);  // the header
-        CHECK(merge_error(dir.path()).find("shard-0-of-2/curve.csv: point 0 has 0 rows, its scene asks for its load "
-                                           "curve") != std::string::npos);
+        CHECK(merge_error(dir.path()).find("shard-0-of-2/curve.csv: point 0 has 0 rows, its scene asks for its whole "
+                                           "load curve (steps from 0 without a gap, the last at its full force, 40 N)") !=
+              std::string::npos);
+        // Point 0's curve without one row from the middle of its rows: a gap in its steps.
+        const std::size_t first = curve_text.find('\n') + 1;
+        std::size_t middle = first;
+        for (int k = 0; k < 3; ++k) middle = curve_text.find('\n', middle) + 1;
+        REQUIRE(curve_text.compare(middle, 2, "0,") == 0);
+        std::ofstream(curve, std::ios::binary) << curve_text.substr(0, middle) +
+                                                      curve_text.substr(curve_text.find('\n', middle) + 1);
+        CHECK(merge_error(dir.path()).find("shard-0-of-2/curve.csv: point 0 has ") != std::string::npos);
+        // The shard's last point without its last row: short of its full force.
+        std::ofstream(curve, std::ios::binary) << curve_text.substr(0, curve_text.rfind('\n', curve_text.size() - 2) + 1);
+        CHECK(merge_error(dir.path()).find("its whole load curve") != std::string::npos);
         std::ofstream(curve, std::ios::binary) << curve_text;
         CHECK(merge_error(dir.path()) == "no error");
     }

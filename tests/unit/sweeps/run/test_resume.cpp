@@ -173,7 +173,8 @@ TEST_CASE("resume computes again the kept points whose field or curve rows were 
     };
 
     // points.csv through point 7; then field.csv lost, or cut after point 3 (at a line break,
-    // as a file system may leave it), or in the middle of a point's rows; or curve.csv lost.
+    // as a file system may leave it), or in the middle of a point's rows; or curve.csv lost,
+    // short of a row inside a point's rows or of the last point's last row.
     struct Loss {
         std::string what;
         std::optional<std::string> field, curve;
@@ -186,7 +187,24 @@ TEST_CASE("resume computes again the kept points whose field or curve rows were 
     REQUIRE(end > begin);
     const std::size_t halfway = field.find('\n', begin + (end - begin) / 2) + 1;
     REQUIRE(halfway < end);
+    // The curve of the same point without one row from the middle of its rows (a gap in its
+    // steps), and the curves through point 7 without their last row (the last point's curve
+    // short of its full force, as a torn last line leaves it once cut off).
+    const std::size_t curve_begin = cut_after_point(curve, cut_point - 1, 0).size();
+    const std::size_t curve_end = cut_after_point(curve, cut_point, 0).size();
+    const std::size_t curve_middle = curve.find('\n', curve_begin + (curve_end - curve_begin) / 2) + 1;
+    REQUIRE(curve_middle < curve_end);
+    const std::string curve_gap = curve.substr(0, curve_middle) +
+                                  curve.substr(curve.find('\n', curve_middle) + 1);
+    const std::string through_7 = cut_after_point(curve, 7, 0);
+    const std::string curve_short = through_7.substr(0, through_7.rfind('\n', through_7.size() - 2) + 1);
+    std::size_t last_ok = 0;  // the last ok point through point 7
+    for (std::size_t j = 0; j <= 7; ++j)
+        if (records[j + 1][status] == "ok") last_ok = j;
     const std::vector<Loss> losses{
+        {"curve missing a row inside a point's rows", cut_after_point(field, 7, 0), cut_after_point(curve_gap, 7, 0),
+         cut_point},
+        {"curve cut before its last point's full force", cut_after_point(field, 7, 0), curve_short, last_ok},
         {"field lost", std::nullopt, cut_after_point(curve, 7, 0), first_ok_after(-1)},
         {"field cut after point 3", cut_after_point(field, 3, 0), cut_after_point(curve, 7, 0), first_ok_after(3)},
         {"field cut inside a point's rows", field.substr(0, halfway), cut_after_point(curve, 7, 0), cut_point},

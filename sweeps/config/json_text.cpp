@@ -22,10 +22,19 @@ std::size_t skip_string(std::string_view text, std::size_t p) {
 }
 
 /// The first occurrence of `literal` in `text` that is not inside a JSON string.
-std::size_t find_outside_strings(std::string_view text, std::string_view literal) {
+/// Where the number `literal` stands as a whole token outside strings (not as the tail of a
+/// longer number: "1e400" inside "0.0001e400").
+std::size_t find_number_outside_strings(std::string_view text, std::string_view literal) {
+    const auto in_number = [](char c) {
+        return (c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-';
+    };
     for (std::size_t k = 0; k < text.size(); ++k) {
-        if (text[k] == '"') k = skip_string(text, k) - 1;
-        else if (text.compare(k, literal.size(), literal) == 0) return k;
+        if (text[k] == '"') {
+            k = skip_string(text, k) - 1;
+        } else if (text.compare(k, literal.size(), literal) == 0 && (k == 0 || !in_number(text[k - 1])) &&
+                   (k + literal.size() == text.size() || !in_number(text[k + literal.size()]))) {
+            return k;
+        }
     }
     return std::string_view::npos;
 }
@@ -379,7 +388,7 @@ std::optional<nlohmann::json> parse_json_text(std::string_view text, std::vector
         const auto open = what.find('\'');
         const auto close = what.rfind('\'');
         const std::string literal = open < close ? what.substr(open + 1, close - open - 1) : std::string();
-        const std::size_t offset = literal.empty() ? std::string_view::npos : find_outside_strings(text, literal);
+        const std::size_t offset = literal.empty() ? std::string_view::npos : find_number_outside_strings(text, literal);
         const std::string message = "number " + literal + " is beyond the range of a double";
         if (offset == std::string_view::npos) out.push_back({"", 0, 0, message});
         else out.push_back(at(text, offset, message));

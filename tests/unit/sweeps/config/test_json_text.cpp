@@ -55,6 +55,13 @@ TEST_CASE("a number beyond the range of a double is an error, not infinity") {
     CHECK(d.line == 2);
     CHECK(d.column == 13);
     CHECK(d.message == "number 1e400 is beyond the range of a double");
+    // Placed at the number itself, not where its text first appears inside an earlier number
+    // (0.00...01e400, with 99 zeros, is 1e300, a double).
+    const auto later = only_problem("{\"name\": \"t\",\n \"mu\": 0." + std::string(99, '0') +
+                                    "1e400,\n \"alpha\": 1e400}");
+    CHECK(later.line == 3);
+    CHECK(later.column == 11);
+    CHECK(later.message == "number 1e400 is beyond the range of a double");
 }
 
 TEST_CASE("a number below the smallest normal double is an error, not 0 or a few digits, while zeros are numbers") {

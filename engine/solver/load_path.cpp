@@ -98,11 +98,26 @@ double safe_norm(const Vector& v) {
     return plain > 1e-150 && plain < 1e150 ? plain : v.stableNorm();
 }
 
+/// ||apply(x) - rhs|| / ||rhs|| for a linear `apply` (a matrix-vector product), or 0 when rhs is
+/// zero. Near the top of the double range the product can overflow where the residual is small
+/// (a load of 1e308 N: a diagonal term of K_z u is 40 times the load), so x and rhs are first
+/// scaled together by a power of two, exactly, to rhs's largest entry near 1; the ratio does not
+/// change.
+template <typename Apply>
+double relative_residual(Apply&& apply, const Vector& x, const Vector& rhs) {
+    const double norm = safe_norm(rhs);
+    if (norm == 0.0) return 0.0;
+    if (norm < 1e150) return safe_norm(apply(x) - rhs) / norm;
+    const int e = std::ilogb(rhs.cwiseAbs().maxCoeff());
+    const auto scaled = [e](const Vector& v) { return v.unaryExpr([e](double a) { return std::ldexp(a, -e); }).eval(); };
+    const Vector scaled_rhs = scaled(rhs);
+    return safe_norm(apply(scaled(x)) - scaled_rhs) / safe_norm(scaled_rhs);
+}
+
 /// Relative residual ||k du - rhs|| / ||rhs||.
 void note_residual(const SparseMatrix& k, const Vector& du, const Vector& rhs, Result& result) {
-    const double norm = safe_norm(rhs);
-    if (norm == 0.0) return;
-    keep_largest(result.residual, safe_norm(k * du - rhs) / norm);
+    if (safe_norm(rhs) == 0.0) return;
+    keep_largest(result.residual, relative_residual([&](const Vector& x) -> Vector { return k * x; }, du, rhs));
 }
 }  // namespace
 
@@ -434,14 +449,16 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
             piece.rate_x = updates.rate();
             // The residual with the current K_x: from the base and the updates (the base when
             // there are none, as after a fresh factorization, which is then the current K_x).
-            double residual = safe_norm(updates.multiply(m_kxy, piece.rate_x) - m_load.fx);
-            if (updates.size() > 0 && !(residual <= 1e-10 * fx_norm)) {
+            double residual = relative_residual(
+                [&](const Vector& x) -> Vector { return updates.multiply(m_kxy, x); }, piece.rate_x, m_load.fx);
+            if (updates.size() > 0 && !(residual <= 1e-10)) {
                 // The update lost accuracy (a badly conditioned base): factorize afresh.
                 if (!refactorize_x()) return false;
                 piece.rate_x = updates.rate();
-                residual = safe_norm(m_kxy * piece.rate_x - m_load.fx);
+                residual = relative_residual([&](const Vector& x) -> Vector { return m_kxy * x; }, piece.rate_x,
+                                             m_load.fx);
             }
-            if (fx_norm > 0.0) keep_largest(result.residual, residual / fx_norm);
+            if (fx_norm > 0.0) keep_largest(result.residual, residual);
         }
         if (m_plan.in_plane_y) {
             if (!factorize_in_plane(state, false, result, &slipped_y)) return false;

@@ -98,14 +98,13 @@ double safe_norm(const Vector& v) {
     return plain > 1e-150 && plain < 1e150 ? plain : v.stableNorm();
 }
 
-/// ||apply(x) - rhs|| / ||rhs|| for a linear `apply` (a matrix-vector product), or 0 when rhs is
-/// zero. Near the top of the double range the product can overflow where the residual is small
+/// ||apply(x) - rhs|| / ||rhs|| for a linear `apply` (a matrix-vector product), given
+/// rhs_norm = safe_norm(rhs); 0 when rhs is zero. Near the top of the double range the product can overflow where the residual is small
 /// (a load of 1e308 N: a diagonal term of K_z u is 40 times the load), so x and rhs are first
 /// scaled together by a power of two, exactly, to rhs's largest entry near 1; the ratio does not
 /// change.
 template <typename Apply>
-double relative_residual(Apply&& apply, const Vector& x, const Vector& rhs) {
-    const double norm = safe_norm(rhs);
+double relative_residual(Apply&& apply, const Vector& x, const Vector& rhs, double norm) {
     if (norm == 0.0) return 0.0;
     if (norm < 1e150) return safe_norm(apply(x) - rhs) / norm;
     const int e = std::ilogb(rhs.cwiseAbs().maxCoeff());
@@ -116,8 +115,9 @@ double relative_residual(Apply&& apply, const Vector& x, const Vector& rhs) {
 
 /// Relative residual ||k du - rhs|| / ||rhs||.
 void note_residual(const SparseMatrix& k, const Vector& du, const Vector& rhs, Result& result) {
-    if (safe_norm(rhs) == 0.0) return;
-    keep_largest(result.residual, relative_residual([&](const Vector& x) -> Vector { return k * x; }, du, rhs));
+    const double norm = safe_norm(rhs);
+    if (norm == 0.0) return;
+    keep_largest(result.residual, relative_residual([&](const Vector& x) -> Vector { return k * x; }, du, rhs, norm));
 }
 }  // namespace
 
@@ -450,13 +450,14 @@ bool LoadPath::trace_in_plane(std::vector<Piece>& pieces, Result& result) {
             // The residual with the current K_x: from the base and the updates (the base when
             // there are none, as after a fresh factorization, which is then the current K_x).
             double residual = relative_residual(
-                [&](const Vector& x) -> Vector { return updates.multiply(m_kxy, x); }, piece.rate_x, m_load.fx);
+                [&](const Vector& x) -> Vector { return updates.multiply(m_kxy, x); }, piece.rate_x, m_load.fx,
+                fx_norm);
             if (updates.size() > 0 && !(residual <= 1e-10)) {
                 // The update lost accuracy (a badly conditioned base): factorize afresh.
                 if (!refactorize_x()) return false;
                 piece.rate_x = updates.rate();
                 residual = relative_residual([&](const Vector& x) -> Vector { return m_kxy * x; }, piece.rate_x,
-                                             m_load.fx);
+                                             m_load.fx, fx_norm);
             }
             if (fx_norm > 0.0) keep_largest(result.residual, residual);
         }

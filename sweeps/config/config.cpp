@@ -144,6 +144,20 @@ std::string sweep_source(const Config& config, std::size_t points, std::size_t i
 /// depend on how the points were shared.
 void check_points(const Config& config, std::size_t max_threads, std::vector<Diagnostic>& out) {
     const Expansion expansion(config);
+    // Two list entries that differ as written can make one scene: {} and {"scene.friction.mu": 0.2}
+    // on a base whose mu is 0.2. Every point of the second would repeat one of the first (the
+    // list is the outermost digit of a point's index), the same row twice in every table.
+    if (const std::size_t entries = config.sweep.list.size(); entries > 1 && expansion.size() > 0) {
+        const std::size_t per_entry = expansion.size() / entries;
+        std::map<std::string, std::size_t> scenes;  // scene dump -> its first entry
+        for (std::size_t k = 0; k < entries; ++k) {
+            const auto [first, inserted] = scenes.emplace(expansion.scene(k * per_entry).dump(), k);
+            if (!inserted)
+                out.push_back({"/sweep/list/" + std::to_string(k), 0, 0,
+                               "this entry makes the same scene as /sweep/list/" + std::to_string(first->second) +
+                                   " (what one sets, the other leaves at the base's value)"});
+        }
+    }
     struct Seen {
         std::size_t first = 0;
         std::size_t more = 0;

@@ -251,6 +251,24 @@ TEST_CASE("whole-scene problems of sweep points are found before anything runs")
     CHECK(base[0].message == "main 8 does not exist: the bed has 6 mains");
 }
 
+TEST_CASE("two list entries that make one scene are refused") {
+    // The base's mu is the default, 0.2: {} and {mu: 0.2} make one scene, as do two entries
+    // that set the crossing in two ways.
+    const auto same = problems_of(specimen(R"("sweep": {"list": [{}, {"scene.friction.mu": 0.3},
+      {"scene.friction.mu": 0.2}]},)"));
+    REQUIRE(same.size() == 1);
+    CHECK(same[0].pointer == "/sweep/list/2");
+    CHECK(same[0].message ==
+          "this entry makes the same scene as /sweep/list/0 (what one sets, the other leaves at the base's value)");
+    CHECK(same[0].line == 4);
+    const auto at = problems_of(specimen(R"("sweep": {"list": [{"scene.load.at.main": 8}, {"scene.load.at.cross": 8}],
+      "grid": [{"path": "scene.friction.mu", "values": [0.1, 0.3]}]},)"));
+    REQUIRE(at.size() == 1);
+    CHECK(at[0].pointer == "/sweep/list/1");
+    // Entries that differ in what they make are fine.
+    CHECK(problems_of(specimen(R"("sweep": {"list": [{}, {"scene.friction.mu": 0.3}]},)")).empty());
+}
+
 TEST_CASE("a swept key that a point's shape or load position does not take is refused") {
     // In the base each of these is an unknown key (the schema's per-shape lists); swept, the
     // point that sets it is checked by the schema, not built ignoring it.

@@ -277,7 +277,9 @@ LoadPathState LoadPath::run_paper(Result& result) {
         ++result.increments;
         if (n == 1) first_duz = duz[m_load_node];
         last_duz = duz[m_load_node];
-        record(n * h, state, result);
+        // n / steps, correctly rounded (n * h is not: 49 * (1.0 / 49) is below 1), so that the
+        // curve ends exactly at the full force as the other methods' do.
+        record(static_cast<double>(n) / steps, state, result);
         const auto before = [&] {
             InPlaneState b = state.in_plane;
             if (m_plan.in_plane_x) b.ux -= dux;

@@ -149,10 +149,11 @@ void check_points(const Config& config, std::size_t max_threads, std::vector<Dia
     // list is the outermost digit of a point's index), the same row twice in every table.
     if (const std::size_t entries = config.sweep.list.size(); entries > 1 && expansion.size() > 0) {
         const std::size_t per_entry = expansion.size() / entries;
-        std::map<std::string, std::size_t> scenes;  // scene dump -> its first entry
+        std::map<std::string, std::size_t> scenes;  // parameter hash -> its first entry
         for (std::size_t k = 0; k < entries; ++k) {
-            const auto [first, inserted] = scenes.emplace(expansion.scene(k * per_entry).dump(), k);
-            if (!inserted)
+            const auto [first, inserted] = scenes.emplace(expansion.parameter_hash(k * per_entry), k);
+            // Equal hashes of unequal scenes are told apart by the scenes themselves.
+            if (!inserted && expansion.scene(k * per_entry) == expansion.scene(first->second * per_entry))
                 out.push_back({"/sweep/list/" + std::to_string(k), 0, 0,
                                "this entry makes the same scene as /sweep/list/" + std::to_string(first->second) +
                                    " (what one sets, the other leaves at the base's value)"});
@@ -280,11 +281,12 @@ void check_points(const Config& config, std::size_t max_threads, std::vector<Dia
         seen.emplace(point_only.front(), Seen{0, n - 1, false, point_only_message});
         order.push_back(point_only.front());
     }
-    // Whether the base scene, without the sweep, has a problem of this kind itself: one that every
-    // point words alike is then the base's, and its numbers need no point to explain them. One the
-    // sweep brings in (every point sets a bed too small for the load) needs the point.
+    // Whether the base scene, without the sweep, has this very problem itself, worded alike: one
+    // that every point words alike is then the base's, and its numbers need no point to explain
+    // them. One the sweep brings in (every point sets a bed too small for the load, or one smaller
+    // than the base's) needs the point.
     std::optional<std::vector<Diagnostic>> base_problems;
-    const auto in_base = [&](const std::pair<std::string, std::string>& key) {
+    const auto in_base = [&](const std::pair<std::string, std::string>& key, const std::string& message) {
         if (!base_problems) {
             base_problems.emplace();
             try {
@@ -294,7 +296,7 @@ void check_points(const Config& config, std::size_t max_threads, std::vector<Dia
             }
         }
         return std::any_of(base_problems->begin(), base_problems->end(), [&](const Diagnostic& d) {
-            return d.pointer == key.first && kind_of(d.message) == key.second;
+            return d.pointer == key.first && d.message == message;
         });
     };
     std::size_t reported = 0;
@@ -309,7 +311,7 @@ void check_points(const Config& config, std::size_t max_threads, std::vector<Dia
         // Not a problem of every point, or one the schema found on a point standing for its kind
         // (which says nothing of how many points there are of that kind).
         // Nor one every point words alike that the base scene has too: its numbers are the base's.
-        if (!expansion.paths().empty() && (s.of_a_kind || s.more + 1 < n || s.varied || !in_base(key))) {
+        if (!expansion.paths().empty() && (s.of_a_kind || s.more + 1 < n || s.varied || !in_base(key, s.message))) {
             message += " (at point " + std::to_string(s.first);
             const auto values = expansion.values(s.first);
             for (std::size_t k = 0; k < values.size(); ++k)

@@ -3,11 +3,12 @@
 #include "dotted_path.hpp"
 #include "schema.hpp"
 
+#include "../io/csv.hpp"
+
 #include "engine/geometry/bed.hpp"
 #include "engine/geometry/locate.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -64,11 +65,7 @@ Crossing resolve_load_at(const json& at, const BedGeometry& bed, std::vector<Dia
         if (w > 0.0 && l > 0.0) {
             const double slack = 1e-9 * std::max(w, l);  // a point on the frame, up to rounding
             if (!(x >= -slack && x <= w + slack && y >= -slack && y <= l + slack)) {
-                const auto mm = [](double v) {
-                    char text[32];
-                    std::snprintf(text, sizeof text, "%.6g", v);
-                    return std::string(text);
-                };
+                const auto mm = [](double v) { return format_number(v); };  // shortest exact: 128.0001, not 128
                 out.push_back({"/scene/load/at", 0, 0,
                                "the point (" + mm(x) + ", " + mm(y) + ") mm lies outside the frame, which spans x 0 to " +
                                    mm(w) + " mm and y 0 to " + mm(l) + " mm"});

@@ -49,7 +49,8 @@ inline constexpr std::array<std::string_view, 4> curve_columns{"point", "step", 
 /// One point's curve.csv rows as read back, in file order. The curve is whole when its steps
 /// run 0, 1, 2, ... without a gap and the last is at the scene's full force: every method's curve
 /// of an ok point ends at full load (the force is the load fraction times F, and the last
-/// fraction is exactly 1), so a curve cut short or missing a row is told from a whole one.
+/// fraction is exactly 1: the paper's n / increments, the adaptive trace's end), so a curve cut
+/// short or missing a row is told from a whole one.
 struct CurveTally {
     std::size_t rows = 0;
     bool in_order = true;

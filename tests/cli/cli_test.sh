@@ -260,10 +260,10 @@ unwritable_output)
     ln -s nowhere dangling
     expect_exit 2 "$stringbed" run --out dangling/out
     expect_in stderr "dangling/out: cannot create the output directory: dangling is a symbolic link to nothing"
-    # converge refuses it before its study, not after.
-    expect_exit 2 "$stringbed" converge --out file
+    # converge refuses it before its study, not after: on a scene whose study fails (the bed
+    # gives way under 1e5 N at 30 degrees, exit 1 once studied), the --out comes first.
+    expect_exit 2 "$stringbed" converge --set scene.load.force_N=100000 --set scene.load.angle_deg=30 --out file
     expect_in stderr "file: cannot create the output directory: it is a file, not a directory"
-    [[ ! -s stdout ]] || fail "converge ran its study before refusing --out: $(cat stdout)"
     # A name longer than the file system takes: the path and the reason, not the library's wording.
     long_name=$(printf 'a%.0s' {1..300})
     expect_exit 3 "$stringbed" run --out "$long_name"

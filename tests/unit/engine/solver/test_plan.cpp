@@ -113,3 +113,26 @@ TEST_CASE("a paper point whose exact path collapses a segment fails, though its 
     CHECK(std::isnan(r.stiffness_N_per_mm));
     CHECK(std::isnan(r.deflection_mm));
 }
+
+TEST_CASE("every method's curve runs from 0 to exactly the full force, one step per stage") {
+    // 49 * (1.0 / 49) is 0.9999999999999999: the load fraction of step n is n / increments, so
+    // that the last row of every curve is the full force (resume and merge tell a whole curve by it).
+    for (const int increments : {49, 98, 103, 100}) {
+        for (const double angle : {0.0, 30.0}) {
+            for (const Method method : {Method::paper, Method::adaptive}) {
+                Scene s = specimen(angle, 0.2, method);
+                s.solver.increments = increments;
+                s.solver.tolerance = 1e-4;
+                CAPTURE(increments);
+                CAPTURE(angle);
+                const Result r = simulate(s);
+                REQUIRE(r.status == Status::ok);
+                REQUIRE(r.curve.size() >= 2);
+                CHECK(r.curve.front().force_N == 0.0);
+                CHECK(r.curve.back().force_N == s.load.force_N);
+                if (method == Method::paper) CHECK(r.curve.size() == static_cast<size_t>(increments) + 1);
+                for (size_t k = 1; k < r.curve.size(); ++k) CHECK(r.curve[k].force_N > r.curve[k - 1].force_N);
+            }
+        }
+    }
+}

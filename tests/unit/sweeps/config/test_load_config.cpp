@@ -249,6 +249,15 @@ TEST_CASE("whole-scene problems of sweep points are found before anything runs")
                         "cross_spacing_mm": 12.0}, "load": {"at": {"main": 8, "cross": 8}}}})");
     REQUIRE(base.size() == 1);
     CHECK(base[0].message == "main 8 does not exist: the bed has 6 mains");
+    // A base too small for the load and every point smaller still: the points' 7 mains are not the
+    // base's 6, so the point is named.
+    const auto smaller = problems_of(R"({"name": "t",
+      "sweep": {"list": [{"scene.bed.mains": 7}], "grid": [{"path": "scene.friction.mu", "values": [0.1, 0.2]}]},
+      "scene": {"bed": {"shape": "rectangle", "mains": 6, "crosses": 16, "main_spacing_mm": 12.0,
+                        "cross_spacing_mm": 12.0}, "load": {"at": {"main": 8, "cross": 8}}}})");
+    REQUIRE(smaller.size() == 1);
+    CHECK(smaller[0].message == "main 8 does not exist: the bed has 7 mains (at point 0: scene.bed.mains=7, "
+                                "scene.friction.mu=0.1; and 1 more point)");
 }
 
 TEST_CASE("two list entries that make one scene are refused") {

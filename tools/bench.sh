@@ -184,6 +184,7 @@ if ((sweep)); then
             print "throughput, 2 jobs (100,000 points)", sprintf("%.0f points/s (%.2f s)", p / w2, w2), "", ""
             print "speed-up 2 jobs / 1 job (wall clock)", sprintf("%.2f", s), ">= 1.8", verdict(s >= 1.8)
             print "the machine: two independent 1-job runs at once, 2 x 1 job / their wall", sprintf("%.2f", 2 * w1 / wp), "", ""
+            print "2-job speed-up over the machine speed-up above", sprintf("%.2f", s / (2 * w1 / wp)), "", ""
             print "CPU time per point, 1 job / 2 jobs", sprintf("%.1f us / %.1f us", c1 / p * 1e6, c2 / p * 1e6), "", ""
             print "2 jobs: total CPU / busiest thread (idle-machine bound)", sprintf("%.2f", b2), "", ""
             print "max RSS, 1 job: 1,000 / 100,000 points", sprintf("%.1f / %.1f MiB", rs1 / 1024, rb1 / 1024), "", ""

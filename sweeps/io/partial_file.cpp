@@ -21,8 +21,12 @@ namespace {
 /// Opens `partial` for writing and locks it; throws OutputBusy when another process holds it.
 int open_locked(const std::filesystem::path& partial, int flags)
 {
-    const int fd = ::open(partial.c_str(), O_WRONLY | O_CLOEXEC | flags, 0644);
+    // Not through a symbolic link: a partial file is the run's own, inside its folder.
+    const int fd = ::open(partial.c_str(), O_WRONLY | O_CLOEXEC | O_NOFOLLOW | flags, 0644);
     if (fd < 0) {
+        if (errno == ELOOP) {
+            throw IoError(partial.string() + ": is a symbolic link, not a file this tool wrote; remove it");
+        }
         fail(partial, flags & O_CREAT ? "create" : "open", errno);
     }
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {

@@ -524,6 +524,13 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     create_output_directory(dir);
     if (options.resume && (partial || loose)) {
         reopen_unfinished(dir);
+    } else {
+        // No run to continue: a field or curve partial file there is a leftover (of a run whose
+        // points file is gone), no result, and would stay beside this run's results.
+        for (const char* name : {field_name, curve_name}) {
+            std::error_code ignored;
+            fs::remove(partial_path(dir, name), ignored);
+        }
     }
 
     PartialFile points;

@@ -10,12 +10,15 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 
 using namespace stringbed;
 using namespace stringbed::sweeps;
 using namespace stringbed::sweeps::test;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -180,6 +183,33 @@ TEST_CASE("an output directory that cannot be created is an IoError and writes n
     ScratchDir dir;
     { std::ofstream(dir / "file") << "x"; }
     CHECK_THROWS_AS(run_into(config, dir / "file" / "out", 1), IoError);
+}
+
+TEST_CASE("a fresh run removes leftover field and curve partial files, and writes through no link")
+{
+    // Field and curve partial files without a points one belong to no run that can be continued
+    // (their points file is gone): a fresh run, here one that writes neither, leaves none behind.
+    const Config config = small_config({"scene.output.field=false", "scene.output.curve=false"});
+    ScratchDir dir;
+    { std::ofstream(partial_path(dir.path(), "field.csv")) << "point\n"; }
+    { std::ofstream(partial_path(dir.path(), "curve.csv")) << "point\n"; }
+    run_into(config, dir.path(), 2);
+    CHECK(fs::exists(dir / "points.csv"));
+    CHECK_FALSE(fs::exists(partial_path(dir.path(), "field.csv")));
+    CHECK_FALSE(fs::exists(partial_path(dir.path(), "curve.csv")));
+    // A partial file that is a symbolic link (to nothing, or to a file outside the folder) is not
+    // written through.
+    ScratchDir linked;
+    const fs::path outside = linked / "outside.csv";
+    fs::create_symlink(outside, partial_path(linked.path(), "points.csv"));
+    try {
+        run_into(config, linked.path(), 2);
+        FAIL("expected IoError");
+    } catch (const IoError& error) {
+        CHECK(std::string(error.what()).find(".points.csv.partial: is a symbolic link, not a file this tool wrote") !=
+              std::string::npos);
+    }
+    CHECK_FALSE(fs::exists(outside));
 }
 
 TEST_CASE("points run concurrently, at most --jobs at a time")

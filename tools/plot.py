@@ -24,6 +24,7 @@ import json
 import math
 import os
 import sys
+import warnings
 
 PROGRAM = "plot.py"
 
@@ -405,6 +406,9 @@ def load_crossing(points, index, config):
     cross = at.get("cross") if isinstance(at, dict) else None
     if points is not None and index is not None:
         row = points.rows[index]
+        # The crossing the load resolved to, whatever form scene.load.at takes ("centre", a point).
+        if row.get("load_main") and row.get("load_cross"):
+            return points.integer(index, "load_main"), points.integer(index, "load_cross")
         if row.get("scene.load.at"):
             crossing = parse_load_at(row["scene.load.at"])
             main, cross = crossing if crossing else (None, None)
@@ -473,6 +477,10 @@ plt.rcParams.update({
     "svg.hashsalt": "stringbed", "path.simplify": False,
 })
 
+# A name in a script the font lacks (a folder named in CJK) draws as boxes; matplotlib's warning
+# for each glyph would break the one line a run prints on stderr.
+warnings.filterwarnings("ignore", message=r"Glyph \d+ .* missing from")
+
 OUTPUT_SUFFIXES = (".png", ".svg", ".pdf")
 SLIPPED_COLOUR, HELD_COLOUR = "#d62728", "#1f77b4"
 MAIN_COLOUR, CROSS_COLOUR = "#1f4e9c", "#c05a00"
@@ -481,15 +489,22 @@ MAIN_COLOUR, CROSS_COLOUR = "#1f4e9c", "#c05a00"
 def check_output(path):
     if not path.lower().endswith(OUTPUT_SUFFIXES):
         raise PlotError(f'--out "{path}": expected a file ending in .png, .svg or .pdf')
+    if os.path.basename(path).lower() in OUTPUT_SUFFIXES:
+        raise PlotError(f'--out "{path}": the file needs a name before its {os.path.basename(path)}')
 
 
 def save(fig, path, dpi):
+    """Writes the figure beside `path` as .NAME.partial and renames it into place once whole, as
+    stringbed writes its files: a write that fails (a full disk) leaves no half-written figure
+    and an earlier one as it was."""
     parent = os.path.dirname(os.path.abspath(path))
-    metadata = {"Software": "stringbed tools/plot.py"} if path.lower().endswith(".png") else None
-    if path.lower().endswith(".pdf"):
+    suffix = os.path.splitext(path)[1].lower()
+    metadata = {"Software": "stringbed tools/plot.py"} if suffix == ".png" else None
+    if suffix == ".pdf":
         metadata = {"Creator": "stringbed tools/plot.py", "CreationDate": None}
-    elif path.lower().endswith(".svg"):
+    elif suffix == ".svg":
         metadata = {"Date": None}
+    partial = os.path.join(parent, "." + os.path.basename(path) + ".partial")
     try:
         try:
             os.makedirs(parent, exist_ok=True)
@@ -497,10 +512,18 @@ def save(fig, path, dpi):
             raise PlotError(f'--out "{path}": a file stands where its folder must be') from None
         except OSError as error:
             raise PlotError(f'--out "{path}": cannot create its folder: {error.strerror or error}') from None
+        if os.path.isdir(path):
+            raise PlotError(f'--out "{path}": cannot write it: Is a directory')
         try:
-            fig.savefig(path, dpi=dpi, metadata=metadata)
-        except OSError as error:  # a folder named like the figure, a full disk
-            raise PlotError(f'--out "{path}": cannot write it: {error.strerror or error}') from None
+            fig.savefig(partial, dpi=dpi, metadata=metadata, format=suffix[1:])
+            os.replace(partial, path)
+        except Exception as error:  # a full disk; the PDF backend raises AttributeError over an OSError
+            reason = error if isinstance(error, OSError) else (error.__context__ or error)
+            try:
+                os.remove(partial)
+            except OSError:
+                pass
+            raise PlotError(f'--out "{path}": cannot write it: {getattr(reason, "strerror", None) or reason}') from None
     finally:
         plt.close(fig)
     print(f"{PROGRAM}: wrote {path}")
@@ -523,6 +546,8 @@ def plan_extent(points_xy):
 
 
 def title_with(scene, what, detail=""):
+    # A scene named after its folder or table may hold a '$', which matplotlib reads as math.
+    scene = str(scene).replace("$", r"\$")
     return f"{scene}: {what}" + (f"\n{detail}" if detail else "")
 
 
@@ -995,8 +1020,16 @@ def cmd_workprecision(args):
 # ----------------------------------------------------------------------------------------------
 # Command line
 
+class Parser(argparse.ArgumentParser):
+    """argparse with its errors on one line, as every other error of this script."""
+
+    def error(self, message):
+        print(f"{PROGRAM}: error: {' '.join(message.split())} (see {self.prog} --help)", file=sys.stderr)
+        sys.exit(2)
+
+
 def build_parser():
-    parser = argparse.ArgumentParser(prog=PROGRAM, description="Figures from the CSV files of a stringbed run.")
+    parser = Parser(prog=PROGRAM, description="Figures from the CSV files of a stringbed run.")
     commands = parser.add_subparsers(dest="command", required=True, metavar="SUBCOMMAND")
 
     def add(name, function, help_text):

@@ -206,6 +206,19 @@ def helpers():
     # Cell edges are midpoints, with half a gap beyond the outer centres.
     check(plot.cell_edges([10.0, 20.0, 40.0]) == [5.0, 15.0, 30.0, 50.0], "cell_edges")
 
+    # The loaded crossing of a named position ("top"): from the load_main and load_cross columns
+    # the run writes, which the swept value alone does not give.
+    named = os.path.join(OUTPUT_DIR, "named-load")
+    os.makedirs(named, exist_ok=True)
+    with open(os.path.join(named, "points.csv"), "w", encoding="utf-8") as f:
+        f.write('point,parameter_hash,scene.load.at,status,load_main,load_cross\n'
+                '0,0000000000000000,"""top""",ok,8,16\n')
+    points = plot.read_points(named, ["load_main"])
+    crossing = plot.load_crossing(points, 0, {"scene": {"load": {"at": "centre"}}})
+    check(crossing == (8, 16), f"load_crossing: a named position's crossing from load_main and load_cross, got {crossing}")
+    # A title from a folder's name holding a '$' is not read as math.
+    check(plot.title_with("m$\\bad$", "curves") == "m\\$\\bad\\$: curves", "title_with: a '$' escaped")
+
 
 def errors():
     os.makedirs(OUTPUT_DIR, exist_ok=True)
@@ -235,6 +248,9 @@ def errors():
         ("another scene's bed file, same size", ["deformed", data("oblique"), "--bed", out("shifted-bed.csv")],
          "do not cross at"),
         ("a negative arrow scale", ["slipmap", data("oblique"), "--arrows", "--arrow-scale", "-1"], "--arrow-scale"),
+        ("an --out that is only a suffix", ["curves", data("tension"), "--out", out(".svg")], "a name before its .svg"),
+        ("no --out", ["curves", data("tension")], "--out"),
+        ("an option's bad value", ["slipmap", data("oblique"), "--point", "x"], "--point"),
     ]
     # The oblique scene's bed with every string 1 mm further on: as many crossings, elsewhere.
     with open(data("oblique", "bed.csv"), encoding="utf-8") as f:
@@ -248,7 +264,7 @@ def errors():
         f.write("a file, not a folder\n")
     os.makedirs(out("a-folder.png"), exist_ok=True)
     for what, args, named in cases:
-        if "--out" not in args:
+        if "--out" not in args and what != "no --out":
             args = args + ["--out", out("error.png")]
         result = run(*args)
         lines = result.stderr.strip().splitlines()
@@ -256,6 +272,28 @@ def errors():
         check(len(lines) == 1 and lines[0].startswith("plot.py: error: ") and named in lines[0],
               f"{what}: one line naming {named}, got {result.stderr.strip()!r}")
         check("Traceback" not in result.stderr, f"{what}: no traceback")
+
+    # A write that fails part way (a file size limit, as a full disk would) leaves the earlier
+    # figure as it was and no partial file, for each output type.
+    import resource
+
+    def limited():
+        resource.setrlimit(resource.RLIMIT_FSIZE, (20 * 1024, 20 * 1024))
+
+    for suffix in (".png", ".svg", ".pdf"):
+        target = out("kept" + suffix)
+        earlier = b"an earlier figure\n"
+        with open(target, "wb") as f:
+            f.write(earlier)
+        result = subprocess.run([sys.executable, PLOT, "deformed", data("oblique"), "--out", target],
+                                capture_output=True, text=True, timeout=300, preexec_fn=limited)
+        lines = result.stderr.strip().splitlines()
+        check(result.returncode == 2, f"a failed {suffix} write: exit code 2, got {result.returncode}")
+        check(len(lines) == 1 and "cannot write it: File too large" in lines[0],
+              f"a failed {suffix} write: one line with the reason, got {result.stderr.strip()!r}")
+        with open(target, "rb") as f:
+            check(f.read() == earlier, f"a failed {suffix} write: the earlier figure kept")
+        check(not os.path.exists(out(".kept" + suffix + ".partial")), f"a failed {suffix} write: no partial file")
 
 
 (figures if KIND == "figures" else errors)()

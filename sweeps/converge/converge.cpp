@@ -87,7 +87,8 @@ std::string svg_plot(const ConvergeStudy& study, const std::string& title) {
         xmin = std::min(xmin, r.cpu_ms), xmax = std::max(xmax, r.cpu_ms);
         ymin = std::min(ymin, r.error), ymax = std::max(ymax, r.error);
     }
-    if (xmax == 0) xmin = 1e-3, xmax = 1, ymin = 1e-12, ymax = 1;
+    const bool none = xmax == 0;  // no setting with a positive error to place on log axes
+    if (none) xmin = 1e-3, xmax = 1, ymin = 1e-12, ymax = 1;
     const double lx0 = std::floor(std::log10(xmin)), lx1 = std::ceil(std::log10(xmax));
     const double ly0 = std::floor(std::log10(ymin)), ly1 = std::ceil(std::log10(ymax));
     auto px = [&](double x) { return left + (std::log10(x) - lx0) / std::max(1.0, lx1 - lx0) * (width - left - right); };
@@ -131,6 +132,14 @@ std::string svg_plot(const ConvergeStudy& study, const std::string& title) {
         s << "<line x1=\"" << width - right - 150 << "\" y1=\"" << ly << "\" x2=\"" << width - right - 125 << "\" y2=\""
           << ly << "\" stroke=\"" << line.colour << "\" stroke-width=\"2\"/><text x=\"" << width - right - 118
           << "\" y=\"" << ly + 4 << "\">" << line.method << "</text>\n";
+    }
+    if (none) {
+        // A scene without in-plane motion (a normal load, or no friction and no angle) is linear:
+        // every setting of both methods is exact but for rounding, and an error of 0 has no place
+        // on a log axis.
+        s << "<text x=\"" << (left + width - right) / 2 << "\" y=\"" << (top + height - bottom) / 2
+          << "\" text-anchor=\"middle\">no setting has a positive error: on this scene every one is exact "
+             "(no in-plane motion) or failed</text>\n";
     }
     s << "</svg>\n";
     return s.str();

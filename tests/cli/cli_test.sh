@@ -94,6 +94,10 @@ JSON
     expect_exit 2 "$stringbed" run "" --out empty-config
     expect_in stderr "stringbed: CONFIG: expected a config file, got an empty string"
     [[ ! -e empty-config ]] || fail "a refused run made its output folder"
+    # An empty --out of bed is refused too, not read as stdout.
+    expect_exit 2 "$stringbed" bed --out ""
+    expect_in stderr "expected a file or -, got an empty string"
+    [[ ! -s stdout ]] || fail "bed --out \"\" wrote to stdout"
     # A count beyond 64 bits is refused as such, not read as the largest one.
     expect_exit 2 "$stringbed" bed --point 99999999999999999999
     expect_in stderr "stringbed: --point: expected a count of at most 18446744073709551615, got '99999999999999999999'"

@@ -71,11 +71,14 @@ void thread_count_checks(CLI::Option& option)
 }
 
 /// A path given as an empty string would mean the default one: refused instead.
-CLI::Validator non_empty_check()
+/// An option's value that may not be empty (an unset variable): `what` names what it expects.
+CLI::Validator non_empty_check(const char* what = "a directory", const char* name = "DIR")
 {
     return CLI::Validator(
-        [](std::string& value) { return value.empty() ? std::string("expected a directory, got an empty string") : std::string(); },
-        "DIR");
+        [what](std::string& value) {
+            return value.empty() ? "expected " + std::string(what) + ", got an empty string" : std::string();
+        },
+        name);
 }
 
 void add_config_options(CLI::App& command, ConfigArgs& args, bool size_limits)
@@ -145,7 +148,7 @@ int main(int argc, char** argv)
     add_config_options(*bed_cmd, bed.config, false);
     bed_cmd->add_option("--point", bed.point, "Sweep point whose scene is written (default 0)")
         ->check(count_check());
-    bed_cmd->add_option("--out", bed.out, "Output file (default: stdout)");
+    bed_cmd->add_option("--out", bed.out, "Output file (default: stdout)")->check(non_empty_check("a file or -", "FILE"));
 
     ConvergeArgs converge;
     CLI::App* converge_cmd =

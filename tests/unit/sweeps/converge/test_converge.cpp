@@ -300,5 +300,7 @@ TEST_CASE("the work-precision plot of a study with nothing to plot on log axes k
     CHECK(contains(svg, ">1e"));
     CHECK_FALSE(contains(svg, "nan"));
     CHECK_FALSE(contains(svg, "inf"));
+    // An empty plot says why it is empty.
+    CHECK(contains(svg, "no setting has a positive error: on this scene every one is exact (no in-plane motion) or failed"));
     CHECK(read_records(dir / "converge.csv").size() == 1 + study.rows.size());
 }

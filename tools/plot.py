@@ -480,6 +480,7 @@ plt.rcParams.update({
 # A name in a script the font lacks (a folder named in CJK) draws as boxes; matplotlib's warning
 # for each glyph would break the one line a run prints on stderr.
 warnings.filterwarnings("ignore", message=r"Glyph \d+ .* missing from")
+warnings.filterwarnings("ignore", message=r"Matplotlib currently does not support .* natively")
 
 OUTPUT_SUFFIXES = (".png", ".svg", ".pdf")
 SLIPPED_COLOUR, HELD_COLOUR = "#d62728", "#1f77b4"
@@ -489,14 +490,33 @@ MAIN_COLOUR, CROSS_COLOUR = "#1f4e9c", "#c05a00"
 def check_output(path):
     if not path.lower().endswith(OUTPUT_SUFFIXES):
         raise PlotError(f'--out "{path}": expected a file ending in .png, .svg or .pdf')
-    if os.path.basename(path).lower() in OUTPUT_SUFFIXES:
-        raise PlotError(f'--out "{path}": the file needs a name before its {os.path.basename(path)}')
+    if not os.path.splitext(os.path.basename(path))[1]:  # ".svg", "..svg": a name that is all suffix
+        raise PlotError(f'--out "{path}": the file needs a name before its suffix ".{os.path.basename(path).lstrip(".")}"')
+
+
+def write_figure(fig, target, path, dpi, metadata, suffix, no_follow=False):
+    """fig into the file `target` (named `path` in messages); a failure to write is a PlotError.
+    With `no_follow`, a symbolic link planted at `target` is refused rather than written through."""
+    flags = os.O_WRONLY | os.O_CREAT | os.O_TRUNC | (os.O_NOFOLLOW if no_follow else 0)
+    try:
+        descriptor = os.open(target, flags, 0o644)
+    except OSError as error:
+        raise PlotError(f'--out "{path}": cannot write it: {error.strerror or error}') from None
+    try:
+        with os.fdopen(descriptor, "wb") as stream:
+            fig.savefig(stream, dpi=dpi, metadata=metadata, format=suffix[1:])
+    except OSError as error:  # a full disk
+        raise PlotError(f'--out "{path}": cannot write it: {error.strerror or error}') from None
+    except Exception as error:  # the PDF backend raises AttributeError while handling an OSError
+        if isinstance(error.__context__, OSError):
+            raise PlotError(f'--out "{path}": cannot write it: {error.__context__.strerror or error.__context__}') from None
+        raise
 
 
 def save(fig, path, dpi):
     """Writes the figure beside `path` as .NAME.partial and renames it into place once whole, as
     stringbed writes its files: a write that fails (a full disk) leaves no half-written figure
-    and an earlier one as it was."""
+    and an earlier one as it was. A `path` that is a link, a pipe or a device is written through."""
     parent = os.path.dirname(os.path.abspath(path))
     suffix = os.path.splitext(path)[1].lower()
     metadata = {"Software": "stringbed tools/plot.py"} if suffix == ".png" else None
@@ -514,16 +534,22 @@ def save(fig, path, dpi):
             raise PlotError(f'--out "{path}": cannot create its folder: {error.strerror or error}') from None
         if os.path.isdir(path):
             raise PlotError(f'--out "{path}": cannot write it: Is a directory')
+        if os.path.lexists(path) and (os.path.islink(path) or not os.path.isfile(path)):
+            # A link, a pipe or a device is written through, not replaced, as stringbed bed does.
+            write_figure(fig, path, path, dpi, metadata, suffix)
+            print(f"{PROGRAM}: wrote {path}")
+            return
+        done = False
         try:
-            fig.savefig(partial, dpi=dpi, metadata=metadata, format=suffix[1:])
+            write_figure(fig, partial, path, dpi, metadata, suffix, no_follow=True)
             os.replace(partial, path)
-        except Exception as error:  # a full disk; the PDF backend raises AttributeError over an OSError
-            reason = error if isinstance(error, OSError) else (error.__context__ or error)
-            try:
-                os.remove(partial)
-            except OSError:
-                pass
-            raise PlotError(f'--out "{path}": cannot write it: {getattr(reason, "strerror", None) or reason}') from None
+            done = True
+        finally:
+            if not done:  # a failed write or an interrupt: no partial file is left
+                try:
+                    os.remove(partial)
+                except OSError:
+                    pass
     finally:
         plt.close(fig)
     print(f"{PROGRAM}: wrote {path}")

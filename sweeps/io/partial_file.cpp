@@ -24,10 +24,12 @@ int open_locked(const std::filesystem::path& partial, int flags)
     // Not through a symbolic link: a partial file is the run's own, inside its folder.
     const int fd = ::open(partial.c_str(), O_WRONLY | O_CLOEXEC | O_NOFOLLOW | flags, 0644);
     if (fd < 0) {
-        if (errno == ELOOP) {
+        const int error = errno;
+        struct stat status {};
+        if (error == ELOOP && ::lstat(partial.c_str(), &status) == 0 && S_ISLNK(status.st_mode)) {
             throw IoError(partial.string() + ": is a symbolic link, not a file this tool wrote; remove it");
         }
-        fail(partial, flags & O_CREAT ? "create" : "open", errno);
+        fail(partial, flags & O_CREAT ? "create" : "open", error);
     }
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
         const int error = errno;
@@ -179,6 +181,29 @@ void PartialFile::discard() noexcept
         std::error_code ignored;
         std::filesystem::remove(m_partial, ignored);
     }
+}
+
+void remove_leftover_partial(const std::filesystem::path& dir, std::string_view name)
+{
+    const auto partial = partial_path(dir, name);
+    const int fd = ::open(partial.c_str(), O_WRONLY | O_CLOEXEC | O_NOFOLLOW);
+    if (fd < 0) {
+        if (errno == ELOOP) {  // a link is no file a process writes (open_locked refuses it)
+            std::error_code ignored;
+            std::filesystem::remove(partial, ignored);
+        }
+        return;  // none there, or one this process cannot open: the run's own create will say
+    }
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        const int error = errno;
+        ::close(fd);
+        if (error == EWOULDBLOCK) {
+            throw OutputBusy(partial.string() + ": another stringbed process is writing this directory");
+        }
+        return;
+    }
+    ::unlink(partial.c_str());  // while the lock is held: no writer can have it open
+    ::close(fd);
 }
 
 void write_file_aside(const std::filesystem::path& dir, std::string_view name, std::string_view text)

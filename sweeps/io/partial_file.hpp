@@ -90,6 +90,11 @@ private:
     std::filesystem::path m_final;
 };
 
+/// Removes DIR/.NAME.partial, a leftover that no run can continue, unless a process holds it
+/// (a merge writes its field and curve partial files before its points one): then throws
+/// OutputBusy. A symbolic link there is removed as the link.
+void remove_leftover_partial(const std::filesystem::path& dir, std::string_view name);
+
 /// Writes `text` to DIR/NAME through DIR/.NAME.partial (for whole files such as manifest.json).
 void write_file_aside(const std::filesystem::path& dir, std::string_view name, std::string_view text);
 

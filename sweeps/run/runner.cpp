@@ -526,11 +526,9 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
         reopen_unfinished(dir);
     } else {
         // No run to continue: a field or curve partial file there is a leftover (of a run whose
-        // points file is gone), no result, and would stay beside this run's results.
-        for (const char* name : {field_name, curve_name}) {
-            std::error_code ignored;
-            fs::remove(partial_path(dir, name), ignored);
-        }
+        // points file is gone), no result, and would stay beside this run's results. One that a
+        // process holds (a merge, before its points file) is refused as busy.
+        for (const char* name : {field_name, curve_name}) remove_leftover_partial(dir, name);
     }
 
     PartialFile points;

@@ -9,11 +9,12 @@ if(STRINGBED_FUZZ)
     message(FATAL_ERROR "STRINGBED_FUZZ needs clang++ (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
   endif()
   # The target needs the config part of stringbed_sweeps only (of the file formats below it,
-  # only the column list of io/row.hpp, which is inline): compiling just that (not the runner,
-  # tables and convergence studies) keeps the instrumented build short.
+  # the column list of io/row.hpp, which is inline, and the number format of io/csv.cpp, which
+  # messages use): compiling just that (not the runner, tables and convergence studies) keeps
+  # the instrumented build short.
   # Their sources are taken from stringbed_sweeps, so a file added there is picked up here.
   get_target_property(sweeps_sources stringbed_sweeps SOURCES)
-  list(FILTER sweeps_sources INCLUDE REGEX "/sweeps/config/[^/]+\\.cpp$")
+  list(FILTER sweeps_sources INCLUDE REGEX "/sweeps/(config/[^/]+|io/csv)\\.cpp$")
   add_library(stringbed_fuzz_config STATIC ${sweeps_sources})
   target_link_libraries(stringbed_fuzz_config
     PUBLIC stringbed_engine nlohmann_json::nlohmann_json PRIVATE stringbed_warnings TBB::tbb)

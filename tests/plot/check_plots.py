@@ -248,7 +248,8 @@ def errors():
         ("another scene's bed file, same size", ["deformed", data("oblique"), "--bed", out("shifted-bed.csv")],
          "do not cross at"),
         ("a negative arrow scale", ["slipmap", data("oblique"), "--arrows", "--arrow-scale", "-1"], "--arrow-scale"),
-        ("an --out that is only a suffix", ["curves", data("tension"), "--out", out(".svg")], "a name before its .svg"),
+        ("an --out that is only a suffix", ["curves", data("tension"), "--out", out(".svg")], "a name before its suffix"),
+        ("an --out of dots and a suffix", ["curves", data("tension"), "--out", out("..svg")], "a name before its suffix"),
         ("no --out", ["curves", data("tension")], "--out"),
         ("an option's bad value", ["slipmap", data("oblique"), "--point", "x"], "--point"),
     ]
@@ -294,6 +295,32 @@ def errors():
         with open(target, "rb") as f:
             check(f.read() == earlier, f"a failed {suffix} write: the earlier figure kept")
         check(not os.path.exists(out(".kept" + suffix + ".partial")), f"a failed {suffix} write: no partial file")
+
+    # An --out that is a symbolic link is written through, as stringbed bed writes its file; a
+    # link planted under the partial file's name is not.
+    real = out("real.svg")
+    for path in (real, out("link.svg")):
+        if os.path.lexists(path):
+            os.remove(path)
+    with open(real, "w", encoding="utf-8") as f:
+        f.write("earlier\n")
+    os.symlink(real, out("link.svg"))
+    result = run("curves", data("tension"), "--out", out("link.svg"))
+    check(result.returncode == 0 and os.path.islink(out("link.svg")), "a linked --out: written, still a link")
+    with open(real, encoding="utf-8") as f:
+        check(f.read().startswith("<?xml"), "a linked --out: the figure is in the file it points to")
+    outside = out("outside.png")
+    planted = out(".planted.png.partial")
+    for path in (outside, planted, out("planted.png")):
+        if os.path.lexists(path):
+            os.remove(path)
+    os.symlink(outside, planted)
+    result = run("curves", data("tension"), "--out", out("planted.png"))
+    lines = result.stderr.strip().splitlines()
+    check(result.returncode == 2 and len(lines) == 1 and "cannot write it" in lines[0],
+          f"a planted partial link: one line and exit code 2, got {result.returncode} {result.stderr.strip()!r}")
+    check(not os.path.lexists(outside) and not os.path.lexists(out("planted.png")),
+          "a planted partial link: nothing written through it")
 
 
 (figures if KIND == "figures" else errors)()

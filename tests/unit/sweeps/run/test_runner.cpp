@@ -197,6 +197,14 @@ TEST_CASE("a fresh run removes leftover field and curve partial files, and write
     CHECK(fs::exists(dir / "points.csv"));
     CHECK_FALSE(fs::exists(partial_path(dir.path(), "field.csv")));
     CHECK_FALSE(fs::exists(partial_path(dir.path(), "curve.csv")));
+    // One that a process holds, as a merge holds its field partial file before it makes its
+    // points one, is not removed: the run is refused as busy.
+    ScratchDir busy;
+    {
+        PartialFile held = PartialFile::create(busy.path(), "field.csv");
+        CHECK_THROWS_AS(run_into(config, busy.path(), 2), OutputBusy);
+        CHECK(fs::exists(partial_path(busy.path(), "field.csv")));
+    }
     // A partial file that is a symbolic link (to nothing, or to a file outside the folder) is not
     // written through.
     ScratchDir linked;

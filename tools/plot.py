@@ -475,6 +475,8 @@ plt.rcParams.update({
     "font.size": 11, "axes.titlesize": 12, "axes.labelsize": 11, "legend.fontsize": 9.5,
     "xtick.labelsize": 10, "ytick.labelsize": 10, "figure.dpi": 100, "savefig.dpi": 100,
     "svg.hashsalt": "stringbed", "path.simplify": False,
+    # Names from folders, tables and swept values may hold a '$': text is text, never math.
+    "text.parse_math": False,
 })
 
 # A name in a script the font lacks (a folder named in CJK) draws as boxes; matplotlib's warning
@@ -572,8 +574,6 @@ def plan_extent(points_xy):
 
 
 def title_with(scene, what, detail=""):
-    # A scene named after its folder or table may hold a '$', which matplotlib reads as math.
-    scene = str(scene).replace("$", r"\$")
     return f"{scene}: {what}" + (f"\n{detail}" if detail else "")
 
 

@@ -264,6 +264,11 @@ unwritable_output)
     ln -s nowhere dangling
     expect_exit 2 "$stringbed" run --out dangling/out
     expect_in stderr "dangling/out: cannot create the output directory: dangling is a symbolic link to nothing"
+    # bed's --out under a file, or under a link to nothing, is the same bad option.
+    expect_exit 2 "$stringbed" bed --out file/bed.csv
+    expect_in stderr "file: cannot create the output directory: it is a file, not a directory"
+    expect_exit 2 "$stringbed" bed --out dangling/bed.csv
+    expect_in stderr "dangling: cannot create the output directory: it is a symbolic link to nothing"
     # converge refuses it before its study, not after: on a scene whose study fails (the bed
     # gives way under 1e5 N at 30 degrees, exit 1 once studied), the --out comes first.
     expect_exit 2 "$stringbed" converge --set scene.load.force_N=100000 --set scene.load.angle_deg=30 --out file

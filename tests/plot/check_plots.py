@@ -216,8 +216,6 @@ def helpers():
     points = plot.read_points(named, ["load_main"])
     crossing = plot.load_crossing(points, 0, {"scene": {"load": {"at": "centre"}}})
     check(crossing == (8, 16), f"load_crossing: a named position's crossing from load_main and load_cross, got {crossing}")
-    # A title from a folder's name holding a '$' is not read as math.
-    check(plot.title_with("m$\\bad$", "curves") == "m\\$\\bad\\$: curves", "title_with: a '$' escaped")
 
 
 def errors():
@@ -295,6 +293,18 @@ def errors():
         with open(target, "rb") as f:
             check(f.read() == earlier, f"a failed {suffix} write: the earlier figure kept")
         check(not os.path.exists(out(".kept" + suffix + ".partial")), f"a failed {suffix} write: no partial file")
+
+    # A folder's name holding '$' (the title without a manifest) and a swept value holding one
+    # (a label) are text, not math that fails to parse.
+    import shutil
+
+    dollars = out("m$\\bad$")
+    shutil.rmtree(dollars, ignore_errors=True)
+    shutil.copytree(data("tension"), dollars)
+    os.remove(os.path.join(dollars, "manifest.json"))
+    result = run("curves", dollars, "--out", out("dollars.png"))
+    check(result.returncode == 0 and not result.stderr.strip(),
+          f"a '$' in a folder's name: the figure is written, got {result.returncode} {result.stderr.strip()!r}")
 
     # An --out that is a symbolic link is written through, as stringbed bed writes its file; a
     # link planted under the partial file's name is not.

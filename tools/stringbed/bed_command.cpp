@@ -46,6 +46,15 @@ int bed_command(const BedArgs& args) {
         return exit_ok;
     }
     const std::filesystem::path out(args.out);
+    // A folder that is a file, lies under one or is a link to nothing: a bad option, as with run.
+    if (out.has_parent_path()) {
+        try {
+            sweeps::check_output_directory(out.parent_path());
+        } catch (const sweeps::OutputPathUnusable& error) {
+            report_error(error.what());
+            return exit_usage;
+        }
+    }
     if (!out.has_filename()) {
         report_error("--out " + args.out + ": expected a file name, got a folder");
         return exit_usage;

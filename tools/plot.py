@@ -499,19 +499,22 @@ def check_output(path):
 def write_figure(fig, target, path, dpi, metadata, suffix, no_follow=False):
     """fig into the file `target` (named `path` in messages); a failure to write is a PlotError.
     With `no_follow`, a symbolic link planted at `target` is refused rather than written through."""
+    def cannot_write(error):
+        return PlotError(f'--out "{path}": cannot write it: {error.strerror or error}')
+
     flags = os.O_WRONLY | os.O_CREAT | os.O_TRUNC | (os.O_NOFOLLOW if no_follow else 0)
     try:
         descriptor = os.open(target, flags, 0o644)
     except OSError as error:
-        raise PlotError(f'--out "{path}": cannot write it: {error.strerror or error}') from None
+        raise cannot_write(error) from None
     try:
         with os.fdopen(descriptor, "wb") as stream:
             fig.savefig(stream, dpi=dpi, metadata=metadata, format=suffix[1:])
     except OSError as error:  # a full disk
-        raise PlotError(f'--out "{path}": cannot write it: {error.strerror or error}') from None
+        raise cannot_write(error) from None
     except Exception as error:  # the PDF backend raises AttributeError while handling an OSError
         if isinstance(error.__context__, OSError):
-            raise PlotError(f'--out "{path}": cannot write it: {error.__context__.strerror or error.__context__}') from None
+            raise cannot_write(error.__context__) from None
         raise
 
 
@@ -539,19 +542,18 @@ def save(fig, path, dpi):
         if os.path.lexists(path) and (os.path.islink(path) or not os.path.isfile(path)):
             # A link, a pipe or a device is written through, not replaced, as stringbed bed does.
             write_figure(fig, path, path, dpi, metadata, suffix)
-            print(f"{PROGRAM}: wrote {path}")
-            return
-        done = False
-        try:
-            write_figure(fig, partial, path, dpi, metadata, suffix, no_follow=True)
-            os.replace(partial, path)
-            done = True
-        finally:
-            if not done:  # a failed write or an interrupt: no partial file is left
-                try:
-                    os.remove(partial)
-                except OSError:
-                    pass
+        else:
+            done = False
+            try:
+                write_figure(fig, partial, path, dpi, metadata, suffix, no_follow=True)
+                os.replace(partial, path)
+                done = True
+            finally:
+                if not done:  # a failed write or an interrupt: no partial file is left
+                    try:
+                        os.remove(partial)
+                    except OSError:
+                        pass
     finally:
         plt.close(fig)
     print(f"{PROGRAM}: wrote {path}")

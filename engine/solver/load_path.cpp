@@ -99,10 +99,10 @@ double safe_norm(const Vector& v) {
 }
 
 /// ||apply(x) - rhs|| / ||rhs|| for a linear `apply` (a matrix-vector product), given
-/// rhs_norm = safe_norm(rhs); 0 when rhs is zero. Near the top of the double range the product can overflow where the residual is small
-/// (a load of 1e308 N: a diagonal term of K_z u is 40 times the load), so x and rhs are first
-/// scaled together by a power of two, exactly, to rhs's largest entry near 1; the ratio does not
-/// change.
+/// norm = safe_norm(rhs); 0 when rhs is zero. Near the top of the double range the product can
+/// overflow where the residual is small (a load of 1e308 N: a diagonal term of K_z u is 40 times
+/// the load), so x and rhs are first scaled together by a power of two, exactly, to rhs's
+/// largest entry near 1; the ratio does not change.
 template <typename Apply>
 double relative_residual(Apply&& apply, const Vector& x, const Vector& rhs, double norm) {
     if (norm == 0.0) return 0.0;

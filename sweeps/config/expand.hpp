@@ -63,6 +63,8 @@ public:
             const auto value = output->find(key);
             return value != output->end() && *value == true;
         }
+        /// The scene's full load, F: the force of the last row of its curve.
+        [[nodiscard]] double load_force_N() const { return scene.at("load").at("force_N").get<double>(); }
     };
     /// Throws std::out_of_range when index >= size().
     [[nodiscard]] Point point(std::size_t index) const;

@@ -21,7 +21,6 @@ std::size_t skip_string(std::string_view text, std::size_t p) {
     return p + 1;
 }
 
-/// The first occurrence of `literal` in `text` that is not inside a JSON string.
 /// Where the number `literal` stands as a whole token outside strings (not as the tail of a
 /// longer number: "1e400" inside "0.0001e400").
 std::size_t find_number_outside_strings(std::string_view text, std::string_view literal) {

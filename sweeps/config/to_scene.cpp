@@ -65,10 +65,11 @@ Crossing resolve_load_at(const json& at, const BedGeometry& bed, std::vector<Dia
         if (w > 0.0 && l > 0.0) {
             const double slack = 1e-9 * std::max(w, l);  // a point on the frame, up to rounding
             if (!(x >= -slack && x <= w + slack && y >= -slack && y <= l + slack)) {
-                const auto mm = [](double v) { return format_number(v); };  // shortest exact: 128.0001, not 128
+                // Shortest exact numbers: 128.0001, not 128.
                 out.push_back({"/scene/load/at", 0, 0,
-                               "the point (" + mm(x) + ", " + mm(y) + ") mm lies outside the frame, which spans x 0 to " +
-                                   mm(w) + " mm and y 0 to " + mm(l) + " mm"});
+                               "the point (" + format_number(x) + ", " + format_number(y) +
+                                   ") mm lies outside the frame, which spans x 0 to " + format_number(w) +
+                                   " mm and y 0 to " + format_number(l) + " mm"});
                 return {};
             }
         }

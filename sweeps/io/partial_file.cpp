@@ -18,6 +18,21 @@ namespace {
     throw IoError(path.string() + ": cannot " + std::string(what) + ": " + std::strerror(error));
 }
 
+/// Takes the exclusive lock of the open `fd` without waiting: 0 when taken. Throws OutputBusy
+/// when another process holds it; on another failure returns its errno. Closes `fd` unless taken.
+int lock_or_busy(int fd, const std::filesystem::path& partial)
+{
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+        return 0;
+    }
+    const int error = errno;
+    ::close(fd);
+    if (error == EWOULDBLOCK) {
+        throw OutputBusy(partial.string() + ": another stringbed process is writing this directory");
+    }
+    return error;
+}
+
 /// Opens `partial` for writing and locks it; throws OutputBusy when another process holds it.
 int open_locked(const std::filesystem::path& partial, int flags)
 {
@@ -31,12 +46,7 @@ int open_locked(const std::filesystem::path& partial, int flags)
         }
         fail(partial, flags & O_CREAT ? "create" : "open", error);
     }
-    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-        const int error = errno;
-        ::close(fd);
-        if (error == EWOULDBLOCK) {
-            throw OutputBusy(partial.string() + ": another stringbed process is writing this directory");
-        }
+    if (const int error = lock_or_busy(fd, partial); error != 0) {
         fail(partial, "lock", error);
     }
     return fd;
@@ -194,12 +204,7 @@ void remove_leftover_partial(const std::filesystem::path& dir, std::string_view 
         }
         return;  // none there, or one this process cannot open: the run's own create will say
     }
-    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-        const int error = errno;
-        ::close(fd);
-        if (error == EWOULDBLOCK) {
-            throw OutputBusy(partial.string() + ": another stringbed process is writing this directory");
-        }
+    if (lock_or_busy(fd, partial) != 0) {
         return;
     }
     ::unlink(partial.c_str());  // while the lock is held: no writer can have it open

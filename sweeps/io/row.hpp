@@ -6,6 +6,7 @@
 #include "engine/geometry/head.hpp"
 #include "engine/scene.hpp"
 #include "engine/solver/result.hpp"
+#include "parse.hpp"
 
 #include <optional>
 
@@ -56,9 +57,11 @@ struct CurveTally {
     bool in_order = true;
     double last_force_N = 0.0;
 
-    /// A row's step and force, as parsed (nullopt when a cell is not a number).
-    void add(std::optional<double> step, std::optional<double> force_N)
+    /// The point's next row, with curve_columns (its step and force; a cell that is not a
+    /// number breaks the order).
+    void add(const std::vector<std::string>& row)
     {
+        const std::optional<double> step = parse_double(row[1]), force_N = parse_double(row[2]);
         in_order = in_order && step && force_N && *step == static_cast<double>(rows);
         last_force_N = force_N.value_or(0.0);
         ++rows;

@@ -3,7 +3,6 @@
 #include "../config/schema.hpp"
 #include "../config/expand.hpp"
 #include "../io/csv.hpp"
-#include "../io/parse.hpp"
 #include "manifest.hpp"
 #include "../io/partial_file.hpp"
 #include "prefix_scan.hpp"
@@ -371,9 +370,7 @@ MergeSummary merge_shards(const fs::path& dir)
     std::vector<CurveTally> curves(total);
     const std::vector<std::uint32_t> curve_rows =
         merge_rows(dir, shards, "curve.csv", header_of(curve_columns), total, staged,
-                   [&](std::size_t point, const std::vector<std::string>& row) {
-                       curves[point].add(parse_double(row[1]), parse_double(row[2]));
-                   });
+                   [&](std::size_t point, const std::vector<std::string>& row) { curves[point].add(row); });
     const std::size_t crossings_column =
         static_cast<std::size_t>(std::find(header.begin(), header.end(), "crossings") - header.begin());
     Expansion::Point scene;
@@ -422,7 +419,7 @@ MergeSummary merge_shards(const fs::path& dir)
                                  shard.path.string() + " and run it again with --shard " + Shard{shard.index, n}.spec() +
                                  " --out " + dir.string());
             };
-            const double force_N = scene.scene.at("load").at("force_N").get<double>();
+            const double force_N = scene.load_force_N();
             switch (missing_rows(scene.asks_for("field"), scene.asks_for("curve"), crossings, field_rows[point],
                                  curves[point].whole(force_N))) {
             case MissingRows::field:

@@ -5,7 +5,6 @@
 #include "prefix_scan.hpp"
 #include "../table/aggregate.hpp"
 #include "../io/csv.hpp"
-#include "../io/parse.hpp"
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -198,9 +197,8 @@ std::size_t rows_with_outputs(const fs::path& dir, const Expansion& expansion, c
     std::map<std::size_t, CurveTally> curve;
     for_each_row(field_name, header_of(field_columns),
                  [&](std::size_t point, const std::vector<std::string>&) { ++field[point]; });
-    for_each_row(curve_name, header_of(curve_columns), [&](std::size_t point, const std::vector<std::string>& row) {
-        curve[point].add(parse_double(row[1]), parse_double(row[2]));
-    });
+    for_each_row(curve_name, header_of(curve_columns),
+                 [&](std::size_t point, const std::vector<std::string>& row) { curve[point].add(row); });
     Expansion::Point scene;
     for (std::size_t j = 0; j < points.size(); ++j) {
         if (!points[j].ok) {
@@ -209,8 +207,7 @@ std::size_t rows_with_outputs(const fs::path& dir, const Expansion& expansion, c
         expansion.point_into(points[j].point, scene);  // an ok point's scene was built
         const auto rows = field.find(points[j].point);
         const auto tally = curve.find(points[j].point);
-        const bool curve_whole =
-            tally != curve.end() && tally->second.whole(scene.scene.at("load").at("force_N").get<double>());
+        const bool curve_whole = tally != curve.end() && tally->second.whole(scene.load_force_N());
         if (missing_rows(scene.asks_for("field"), scene.asks_for("curve"), points[j].crossings,
                          rows == field.end() ? 0 : rows->second, curve_whole) != MissingRows::none) {
             return j;

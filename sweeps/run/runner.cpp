@@ -89,6 +89,14 @@ std::size_t column_of(const std::vector<std::string>& header, std::string_view n
 /// process died in between): put the files back under their partial names so resume rescans them.
 void reopen_unfinished(const fs::path& dir)
 {
+    // A symbolic link is no file this tool wrote (its partial files are never links): refuse it
+    // before anything is renamed, so that the folder is left as it was.
+    for (const char* name : {points_name, field_name, curve_name}) {
+        std::error_code error;
+        if (fs::is_symlink(fs::symlink_status(dir / name, error))) {
+            throw IoError((dir / name).string() + ": is a symbolic link, not a file this tool wrote; remove it");
+        }
+    }
     for (const char* name : {points_name, field_name, curve_name}) {
         if (fs::exists(dir / name) && !fs::exists(partial_path(dir, name))) {
             std::error_code error;

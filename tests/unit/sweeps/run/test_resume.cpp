@@ -360,6 +360,31 @@ TEST_CASE("a file under a result's name in a folder without a run is refused, wi
     }
 }
 
+TEST_CASE("a loose result that is a symbolic link is refused by resume, and the folder left as it was")
+{
+    // A run that died between renaming points.csv and writing its manifest leaves loose files,
+    // which --resume renames back to their partial names. A link under such a name is no file a
+    // run wrote: it is refused before anything is renamed.
+    const Config config = small_config();
+    ScratchDir dir;
+    sweep_into(config, dir.path(), 2);
+    fs::remove(dir / "manifest.json");
+    const fs::path outside = dir / "outside.csv";
+    fs::rename(dir / "points.csv", outside);
+    fs::create_symlink(outside, dir / "points.csv");
+    const std::string before = read_text(outside);
+    try {
+        sweep_into(config, dir.path(), 2, true);
+        FAIL("expected IoError");
+    } catch (const IoError& error) {
+        CHECK(std::string(error.what()).find("points.csv: is a symbolic link, not a file this tool wrote") !=
+              std::string::npos);
+    }
+    CHECK(fs::is_symlink(dir / "points.csv"));
+    CHECK_FALSE(fs::exists(fs::symlink_status(partial_path(dir.path(), "points.csv"))));
+    CHECK(read_text(outside) == before);
+}
+
 TEST_CASE("a shard's folder resumes as that shard only")
 {
     const Config config = small_config();

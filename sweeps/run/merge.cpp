@@ -85,7 +85,18 @@ std::vector<ShardDir> find_shards(const fs::path& dir)
     std::size_t count = 0;
     for (const auto& entry : fs::directory_iterator(dir, error)) {
         Shard shard;
-        if (!entry.is_directory() || !parse_shard_dir_name(entry.path().filename().string(), shard)) {
+        const std::string name = entry.path().filename().string();
+        if (!entry.is_directory()) {
+            continue;
+        }
+        if (!parse_shard_dir_name(name, shard)) {
+            // A folder named like a shard's that no run makes (shard-3-of-3, shard-01-of-3, a
+            // copy): said, rather than skipped, so the merge cannot leave out what it holds.
+            if (name.starts_with("shard-")) {
+                throw MergeError(entry.path().string() +
+                                 ": not a shard's folder (shard-K-of-N, K from 0 to N - 1); move it out of " +
+                                 dir.string() + " to merge the others");
+            }
             continue;
         }
         if (count != 0 && shard.count != count) {

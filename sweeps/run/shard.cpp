@@ -79,6 +79,7 @@ Shard shard_from_slurm()
 
 bool parse_shard_dir_name(std::string_view name, Shard& shard)
 {
+    const std::string_view written = name;
     constexpr std::string_view prefix = "shard-";
     constexpr std::string_view middle = "-of-";
     if (name.substr(0, prefix.size()) != prefix) {
@@ -92,7 +93,7 @@ bool parse_shard_dir_name(std::string_view name, Shard& shard)
     Shard parsed;
     if (!parse_size(name.substr(0, at), parsed.index) ||
         !parse_size(name.substr(at + middle.size()), parsed.count) || parsed.count == 0 ||
-        parsed.index >= parsed.count) {
+        parsed.index >= parsed.count || parsed.dir_name() != written) {  // "shard-01-of-3" is no run's
         return false;
     }
     shard = parsed;

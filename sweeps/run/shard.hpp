@@ -38,7 +38,7 @@ Shard parse_shard(std::string_view text);
 /// (an array with a step, such as --array=0-9:2, is refused).
 Shard shard_from_slurm();
 
-/// Parses "shard-K-of-N"; false when `name` is not one.
+/// Parses "shard-K-of-N" as Shard::dir_name writes it; false when `name` is not one.
 bool parse_shard_dir_name(std::string_view name, Shard& shard);
 
 }  // namespace stringbed::sweeps

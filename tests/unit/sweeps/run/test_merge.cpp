@@ -160,6 +160,21 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
         CHECK(merge_error(dir.path()).find("shard-1-of-3: missing") != std::string::npos);
         CHECK_FALSE(fs::exists(dir / "points.csv"));
     }
+    SUBCASE("a folder named like a shard's that no run writes")
+    {
+        // A merge that skipped it could leave out the rows it holds.
+        for (const char* stray : {"shard-2-of-2", "shard-01-of-2", "shard-x-of-2", "shard-1-of-2 (copy)"}) {
+            CAPTURE(stray);
+            ScratchDir dir;
+            run_shard(config, dir.path(), 0, 2);
+            run_shard(config, dir.path(), 1, 2);
+            fs::create_directory(dir / stray);
+            CHECK(merge_error(dir.path()) == (dir / stray).string() +
+                                                 ": not a shard's folder (shard-K-of-N, K from 0 to N - 1); move "
+                                                 "it out of " + dir.path().string() + " to merge the others");
+            CHECK_FALSE(fs::exists(dir / "points.csv"));
+        }
+    }
     SUBCASE("an unfinished shard")
     {
         ScratchDir dir;

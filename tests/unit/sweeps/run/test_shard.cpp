@@ -57,6 +57,12 @@ TEST_CASE("--shard K/N parses and rejects")
     CHECK(parsed.count == 4);
     CHECK_FALSE(parse_shard_dir_name("shard-4-of-4", parsed));
     CHECK_FALSE(parse_shard_dir_name("points.csv", parsed));
+    // Only the names a run writes: no leading zeros, sign or space.
+    CHECK_FALSE(parse_shard_dir_name("shard-03-of-4", parsed));
+    CHECK_FALSE(parse_shard_dir_name("shard-3-of-04", parsed));
+    CHECK_FALSE(parse_shard_dir_name("shard-+3-of-4", parsed));
+    CHECK_FALSE(parse_shard_dir_name("shard-3-of-4 ", parsed));
+    CHECK(parsed.index == 3);  // untouched by a name that is not one
 }
 
 TEST_CASE("--shard slurm reads the array task")

@@ -23,6 +23,7 @@ import difflib
 import json
 import math
 import os
+import re
 import sys
 import warnings
 
@@ -98,6 +99,8 @@ class Table:
 
 def read_table(path, required=()):
     """Reads an RFC 4180 file with a header line; checks that `required` columns are present."""
+    if os.path.isdir(path):
+        raise PlotError(f"{path}: a folder, expected a CSV file")
     if not os.path.isfile(path):
         raise PlotError(f"{path}: no such file")
     try:
@@ -429,7 +432,7 @@ class Field:
         self.path = table.path
         available = sorted({table.integer(i, "point") for i in range(len(table.rows))})
         if not available:
-            raise PlotError(f"{table.path}: no rows")
+            raise PlotError(f"{table.path}: no rows below the header")
         if point is None:
             point = available[0]
         if point not in available:
@@ -483,6 +486,31 @@ plt.rcParams.update({
 # for each glyph would break the one line a run prints on stderr.
 warnings.filterwarnings("ignore", message=r"Glyph \d+ .* missing from")
 warnings.filterwarnings("ignore", message=r"Matplotlib currently does not support .* natively")
+
+SUPERSCRIPTS = str.maketrans("0123456789-+", "\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077\u2078\u2079\u207b\u207a")
+
+
+class LogTickLabels(matplotlib.ticker.LogFormatterSciNotation):
+    """A log axis's labels as matplotlib places them (10^-3, 2 x 10^-3), written as text: with
+    text.parse_math off, its own labels would show their math markup."""
+
+    def __call__(self, x, pos=None):
+        text = super().__call__(x, pos)
+        match = re.fullmatch(r"\$\\mathdefault\{(?:(.+?)\\times)?(10|\d+)\^\{(.+?)\}\}\$", text)
+        if match is None:
+            return text.replace("$", "").replace("\\mathdefault{", "").replace("}", "")
+        mantissa, base, exponent = match.groups()
+        return (f"{mantissa}\u00d7" if mantissa else "") + base + exponent.translate(SUPERSCRIPTS)
+
+
+def log_axes(ax):
+    """Both axes of `ax` logarithmic, labelled as text."""
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_major_formatter(LogTickLabels())
+        axis.set_minor_formatter(LogTickLabels(labelOnlyBase=False))
+
 
 OUTPUT_SUFFIXES = (".png", ".svg", ".pdf")
 SLIPPED_COLOUR, HELD_COLOUR = "#d62728", "#1f77b4"
@@ -1023,24 +1051,33 @@ def cmd_workprecision(args):
             skipped += 1
             continue
         methods.setdefault(row["method"], []).append((wall, error, row["setting"]))
-    if not methods:
-        raise PlotError(f"{table.path}: no row with a positive error and {time_column}")
+    if not table.rows:
+        raise PlotError(f"{table.path}: no rows below the header")
     fig, ax = plt.subplots(figsize=(FIGURE_WIDTH_IN, 5.6), layout="constrained")
+    if not methods:
+        # A scene without in-plane motion is linear: every setting is exact but for rounding, and
+        # an error of 0 has no place on a log axis. Said in the frame rather than refused.
+        ax.text(0.5, 0.5, "no setting has a positive error: on this scene every one is exact\n"
+                          "(no in-plane motion) or failed", transform=ax.transAxes, ha="center", va="center")
+        ax.set_xticks([])
+        ax.set_yticks([])
     for method, samples in methods.items():
         samples.sort()
-        lines = ax.loglog([s[0] for s in samples], [s[1] for s in samples], marker="o", linewidth=1.6, label=method)
+        lines = ax.plot([s[0] for s in samples], [s[1] for s in samples], marker="o", linewidth=1.6, label=method)
         for wall, error, setting in samples:
             ax.annotate(setting, (wall, error), textcoords="offset points", xytext=(5, 4), fontsize=8.5,
                         color=lines[0].get_color())
+    if methods:
+        log_axes(ax)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(title="method", frameon=False)
     ax.set_xlabel(label(time_column))
     ax.set_ylabel("relative stiffness error")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(title="method", frameon=False)
     directory = os.path.dirname(os.path.abspath(args.table))
     scene = scene_name(directory) if os.path.isfile(os.path.join(directory, "manifest.json")) else \
         os.path.splitext(os.path.basename(args.table))[0]
     ax.set_title(title_with(scene, "work-precision (lower left is better)"))
-    if skipped:
+    if skipped and methods:
         note(fig, f"{skipped} row{'s' if skipped != 1 else ''} without a positive error or time left out")
     save(fig, args.out, args.dpi)
 

@@ -73,7 +73,7 @@ def red_pixels(rgb):
     return int(np.sum((abs(rgb[:, :, 0] - 0xD6) < 12) & (abs(rgb[:, :, 1] - 0x27) < 12) & (abs(rgb[:, :, 2] - 0x28) < 12)))
 
 
-def figure(name, *args, expect_red=None):
+def figure(name, *args, expect_red=None, expect_text=None):
     path = out(name)
     if os.path.exists(path):
         os.remove(path)
@@ -92,6 +92,10 @@ def figure(name, *args, expect_red=None):
         with open(path, encoding="utf-8") as stream:
             text = stream.read()
         check("<svg" in text and text.rstrip().endswith("</svg>"), f"{name}: a complete SVG document")
+        # The SVG keeps each text as a comment beside its glyphs: no label may show math markup.
+        check("mathdefault" not in text and "$" not in text, f"{name}: no text shows math markup")
+        if expect_text is not None:
+            check(f"<!-- {expect_text}" in text, f"{name}: a text {expect_text!r}")
     elif name.endswith(".pdf"):
         with open(path, "rb") as stream:
             content = stream.read()
@@ -136,6 +140,19 @@ def figures():
            "--where", "scene.mains.tension_N=200")
     figure("heatmap-head.png", "heatmap", data("head"), "--bed", data("head", "bed.csv"))
     figure("workprecision.png", "workprecision", data("converge.csv"))
+    # Log axes labelled as text (10 with a superscript exponent), not as math markup.
+    figure("workprecision.svg", "workprecision", data("converge.csv"), expect_text="10\u207b")
+    # A study where every setting is exact (no in-plane motion): a figure that says so.
+    with open(data("converge.csv"), encoding="utf-8") as f:
+        header, *rows = f.read().splitlines()
+    error = header.split(",").index("error")
+    with open(out("exact.csv"), "w", encoding="utf-8") as f:
+        f.write(header + "\n")
+        for row in rows:
+            fields = row.split(",")
+            fields[error] = "0"
+            f.write(",".join(fields) + "\n")
+    figure("workprecision-exact.svg", "workprecision", out("exact.csv"), expect_text="no setting has a positive error")
     figure("heatmap-head.svg", "heatmap", data("head"), "--bed", data("head", "bed.csv"))
     figure("curves.pdf", "curves", data("tension"))
 
@@ -232,6 +249,7 @@ def errors():
         ("no load-position sweep", ["heatmap", data("oblique")], "scene.load.at.main"),
         ("a heat map with two points per crossing", ["heatmap", data("tension")], "--where"),
         ("a table without the columns", ["workprecision", data("map", "points.csv")], '"method"'),
+        ("a folder for a table", ["workprecision", data("map")], "a folder, expected a CSV file"),
         ("an unknown output type", ["curves", data("tension"), "--out", out("curves.jpg")], ".png"),
         ("a --where value no point has", ["series", data("tension"), "--x", "scene.mains.tension_N", "--y", "slipped",
                                           "--where", "scene.mains.tension_N=1"], "150"),

@@ -10,8 +10,10 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <unordered_map>
 #include <vector>
@@ -19,9 +21,11 @@
 namespace stringbed::sweeps {
 namespace {
 
-/// Result columns that hold counts, compared exactly whatever their cells look like.
-constexpr std::array<std::string_view, 6> integer_columns{
-    "point", "slipped", "crossings", "increments", "factorizations", "solves"};
+/// Result columns that hold counts or indices, compared exactly whatever their cells look like
+/// and whatever the tolerance. Any other column of numbers compares with tolerances, whole
+/// numbers too: a stiffness of exactly 50 N/mm is written "50".
+constexpr std::array<std::string_view, 8> integer_columns{
+    "point", "slipped", "crossings", "increments", "factorizations", "solves", "load_main", "load_cross"};
 
 struct Table {
     std::vector<std::string> header;
@@ -115,15 +119,14 @@ double integer_relative_difference(const std::string& a, const std::string& b)
     return m_d / m_x * std::pow(10.0, e_d - e_x);
 }
 
-/// How a column compares: integer when named so or when every non-empty cell of both files is
-/// an integer, number when every non-empty cell is a number, text otherwise.
+/// How a column compares: integer when named so, number when every non-empty cell of both files
+/// is a number, text otherwise.
 Kind kind_of(std::string_view name, const Table& a, std::size_t column_a, const Table& b,
              std::size_t column_b)
 {
     if (std::find(integer_columns.begin(), integer_columns.end(), name) != integer_columns.end()) {
         return Kind::integer;
     }
-    bool all_integers = true;
     bool any_cell = false;
     const auto scan = [&](const Table& table, std::size_t column) {
         for (const auto& row : table.rows) {
@@ -132,11 +135,8 @@ Kind kind_of(std::string_view name, const Table& a, std::size_t column_a, const 
                 continue;
             }
             any_cell = true;
-            if (!decimal_integer(cell)) {
-                all_integers = false;
-                if (!parse_double(cell)) {
-                    return false;
-                }
+            if (!decimal_integer(cell) && !parse_double(cell)) {
+                return false;
             }
         }
         return true;
@@ -144,10 +144,7 @@ Kind kind_of(std::string_view name, const Table& a, std::size_t column_a, const 
     if (!scan(a, column_a) || !scan(b, column_b)) {
         return Kind::text;
     }
-    if (!any_cell) {
-        return Kind::text;
-    }
-    return all_integers ? Kind::integer : Kind::number;
+    return any_cell ? Kind::number : Kind::text;
 }
 
 std::string scientific(double value)
@@ -229,6 +226,21 @@ bool cells_equal(const std::string& a, const std::string& b, Kind kind, double r
     }
     const auto x = parse_double(a);
     const auto y = parse_double(b);
+    if (const auto i = decimal_integer(a), j = decimal_integer(b); i && j) {
+        // Two whole numbers: the relative difference from their digits, which beyond 2^53 can
+        // read as one double (and beyond 1e308 as none).
+        if (*i == *j) {
+            return true;
+        }
+        const double relative_difference = integer_relative_difference(*i, *j);
+        // Beyond the largest double the scale is infinite, and atol adds nothing.
+        const double scale = x && y ? std::max(std::abs(*x), std::abs(*y)) : std::numeric_limits<double>::infinity();
+        if (relative_difference <= atol / scale + rtol) {
+            return true;
+        }
+        relative = scientific(relative_difference);
+        return false;
+    }
     if (!x || !y) {
         return false;
     }
@@ -292,6 +304,10 @@ void check_tolerance_columns(const CompareOptions& options, const std::vector<st
     }
     for (const auto* given : {&options.column_rtol, &options.column_atol}) {
         for (const auto& [column, _] : *given) {
+            if (std::find(integer_columns.begin(), integer_columns.end(), column) != integer_columns.end()) {
+                throw CompareError(std::string(given == &options.column_rtol ? "--rtol " : "--atol ") + column +
+                                   "=...: " + column + " holds counts or indices, which compare exactly");
+            }
             if (columns.count(column) == 0) {
                 throw CompareError(std::string(given == &options.column_rtol ? "--rtol " : "--atol ") + column +
                                  "=...: no compared file has a column " + column);
@@ -461,7 +477,10 @@ double CompareOptions::atol_of(std::string_view column) const
 int compare_results(const std::filesystem::path& a, const std::filesystem::path& b,
                     const CompareOptions& options, std::ostream& out)
 {
-    Report report(out, options.max_reported);
+    // The differences are held until every file has been read: an unreadable one later on gives
+    // its error alone, not differences without a verdict.
+    std::ostringstream differences;
+    Report report(differences, options.max_reported);
     std::size_t files = 0;
     std::set<std::string> differing_files;
     try {
@@ -498,8 +517,9 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
                     report.difference(name + ": file only in " + (in_a ? "A" : "B"));
                 } else {
                     ++files;
-                    compare_tables(name, read_table(a / name), read_table(b / name), options,
-                                   report);
+                    const Table table_a = read_table(a / name);  // A's error first when both are bad
+                    const Table table_b = read_table(b / name);
+                    compare_tables(name, table_a, table_b, options, report);
                 }
                 if (report.count() != before) {
                     differing_files.insert(name);
@@ -508,16 +528,17 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
         } else {
             files = 1;
             check_tolerance_columns(options, {a, b});
-            compare_tables(a.filename().string(), read_table(a), read_table(b), options, report);
+            const Table table_a = read_table(a);
+            const Table table_b = read_table(b);
+            compare_tables(a.filename().string(), table_a, table_b, options, report);
         }
     } catch (const CompareError&) {
-        report.finish_list();
         throw;
     } catch (const std::exception& error) {  // a file-system failure, as "PATH: REASON"
-        report.finish_list();
         throw CompareError(error_text(error));
     }
     report.finish_list();
+    out << differences.str();
     const std::string tolerances =
         "(rtol " + format_number(options.rtol) + ", atol " + format_number(options.atol) + ")";
     if (report.count() == 0) {

@@ -121,37 +121,56 @@ TEST_CASE("compare: tolerance options, default and per column")
     CHECK_MESSAGE(outcome.text.empty(), outcome.text);
 }
 
-TEST_CASE("compare: integer columns compare exactly, whatever the tolerance")
+TEST_CASE("compare: count columns compare exactly at any tolerance, other whole numbers with it")
 {
     CompareOptions loose;
     loose.set_rtol("0.5");
-    // slipped is an integer column by name.
+    // slipped, load_main and the other counts and indices compare exactly by name.
     CHECK(compare_texts("point,slipped\n0,3\n", "point,slipped\n0,4\n", loose).code == compare_different);
-    // n holds integers in both files, so it is an integer column too.
-    CHECK(compare_texts("point,n\n0,3\n1,7\n", "point,n\n0,4\n1,7\n", loose).code == compare_different);
-    // Beyond 64 bits and beyond what a double tells apart, still digit by digit, and the relative
-    // difference from the digits: 1 / 123456789012345678901235 = 8.1e-24.
+    CHECK(compare_texts("point,load_main\n0,7\n", "point,load_main\n0,8\n", loose).code == compare_different);
+    // A tolerance for one of them is refused: it would loosen nothing.
+    CompareOptions slipped;
+    slipped.set_rtol("slipped=0.5");
+    const Outcome refused = compare_texts("point,slipped\n0,3\n", "point,slipped\n0,4\n", slipped);
+    CHECK(refused.code == compare_unreadable);
+    CHECK_MESSAGE(refused.error == "--rtol slipped=...: slipped holds counts or indices, which compare exactly",
+                  refused.error);
+    // Any other column of numbers takes the tolerance, whole numbers too: a stiffness of exactly
+    // 50 N/mm is written "50". 3 against 4 differ by 1/4, within 0.5; 50 against 51 by 1/51.
+    CHECK(compare_texts("point,n\n0,3\n1,7\n", "point,n\n0,4\n1,7\n", loose).code == compare_equal);
+    CHECK(compare_texts("point,n\n0,3\n1,7\n", "point,n\n0,4\n1,7\n").code == compare_different);
+    CompareOptions stiffness;
+    stiffness.set_rtol("stiffness_N_per_mm=0.1");
+    CHECK(compare_texts("point,stiffness_N_per_mm\n0,50\n", "point,stiffness_N_per_mm\n0,51\n", stiffness).code ==
+          compare_equal);
+    CHECK(compare_texts("point,stiffness_N_per_mm\n0,50\n", "point,stiffness_N_per_mm\n0,51\n").code ==
+          compare_different);
+    // Whole numbers beyond 64 bits and beyond what a double tells apart: the relative difference
+    // from the digits, 1 / 123456789012345678901235 = 8.1e-24, different with no tolerance.
+    CompareOptions exact;
+    exact.set_rtol("0");
+    exact.set_atol("0");
     const Outcome big =
-        compare_texts("point,n\n0,123456789012345678901234\n", "point,n\n0,123456789012345678901235\n", loose);
+        compare_texts("point,n\n0,123456789012345678901234\n", "point,n\n0,123456789012345678901235\n", exact);
     CHECK(big.code == compare_different);
     CHECK_MESSAGE(contains(big.text, "(relative difference 8.10e-24)"), big.text);
+    CHECK(compare_texts("point,n\n0,123456789012345678901234\n", "point,n\n0,123456789012345678901235\n")
+              .code == compare_equal);  // within the default rtol of 1e-9
     // Opposite signs: (5e22 + 5e22) / 5e22 = 2.
     CHECK_MESSAGE(contains(compare_texts("point,n\n0,50000000000000000000000\n", "point,n\n0,-50000000000000000000000\n",
                                          loose).text,
                            "(relative difference 2.00e+00)"),
                   "opposite signs");
-    CHECK(compare_texts("point,n\n0,-18446744073709551617\n", "point,n\n0,-18446744073709551616\n", loose)
+    CHECK(compare_texts("point,n\n0,-18446744073709551617\n", "point,n\n0,-18446744073709551616\n", exact)
               .code == compare_different);
     const std::string huge(400, '7');  // beyond the largest double: 7...7 against 7...78, R = 0.9
     const Outcome beyond = compare_texts("point,n\n0," + huge + "\n", "point,n\n0," + huge + "8\n", loose);
     CHECK(beyond.code == compare_different);
     CHECK_MESSAGE(contains(beyond.text, "(relative difference 9.00e-01)"), beyond.text);
-    CHECK(compare_texts("point,n\n0," + huge + "\n", "point,n\n0,000" + huge + "\n", loose).code == compare_equal);
-    // The same integer written with leading zeros or as -0 is the same integer (as it was within
-    // 64 bits).
-    CHECK(compare_texts("point,n\n0,007\n1,0\n", "point,n\n0,7\n1,-0\n", loose).code == compare_equal);
-    // One cell with a decimal point makes the column a float column.
-    CHECK(compare_texts("point,n\n0,3\n1,7.5\n", "point,n\n0,4\n1,7.5\n", loose).code == compare_equal);
+    CHECK(compare_texts("point,n\n0," + huge + "\n", "point,n\n0,000" + huge + "\n", exact).code == compare_equal);
+    // The same integer written with leading zeros or as -0 is the same integer.
+    CHECK(compare_texts("point,n\n0,007\n1,0\n", "point,n\n0,7\n1,-0\n", exact).code == compare_equal);
+    CHECK(compare_texts("point,slipped\n0,007\n1,0\n", "point,slipped\n0,7\n1,-0\n").code == compare_equal);
 }
 
 TEST_CASE("compare: text compares exactly")
@@ -252,6 +271,17 @@ TEST_CASE("compare: unreadable input throws a CompareError that says where")
     outcome = run(good, ragged);
     CHECK(outcome.code == compare_unreadable);
     CHECK_MESSAGE(contains(outcome.error, "ragged.csv:2: 3 fields, the header has 2"), outcome.error);
+
+    // A bad file after others that differ: its error alone, no differences without a verdict;
+    // when both are bad, A's is the one named.
+    dir.write("x/points.csv", "point,v\n0,1\n");
+    dir.write("y/points.csv", "point,v\n0,2\n");
+    dir.write("x/zzz.csv", "a,b\n1,2,3\n");
+    dir.write("y/zzz.csv", "a,b\n1,2,3,4\n");
+    outcome = run(dir.path() / "x", dir.path() / "y");
+    CHECK(outcome.code == compare_unreadable);
+    CHECK_MESSAGE(contains(outcome.error, "x/zzz.csv:2: 3 fields, the header has 2"), outcome.error);
+    CHECK_MESSAGE(outcome.text.empty(), outcome.text);
 
     std::filesystem::create_directories(dir.path() / "empty_a");
     std::filesystem::create_directories(dir.path() / "empty_b");

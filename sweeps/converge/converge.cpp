@@ -183,7 +183,26 @@ ConvergeStudy run_converge(const Scene& scene, const ConvergeOptions& options) {
     return study;
 }
 
+void check_converge_output(const std::filesystem::path& dir) {
+    check_output_directory(dir);
+    std::error_code error;
+    if (std::filesystem::exists(dir / "manifest.json", error)) {
+        throw OutputPathUnusable(dir.string() +
+                                 " holds a run (manifest.json): a study there would stand among its results; "
+                                 "choose another --out");
+    }
+    for (const char* name : {"converge.csv", "work-precision.svg"}) {
+        // An earlier study's file is replaced; a folder under its name cannot be, and would fail
+        // the second rename after the first had replaced the earlier table.
+        if (std::filesystem::is_directory(dir / name, error)) {
+            throw OutputPathUnusable((dir / name).string() +
+                                     ": a folder, where the study writes a file; move it away or choose another --out");
+        }
+    }
+}
+
 void write_converge(const ConvergeStudy& study, const std::string& title, const std::filesystem::path& dir) {
+    check_converge_output(dir);
     create_output_directory(dir);
     std::string csv = csv_row({"method", "setting", "status", "stiffness_N_per_mm", "slipped", "error",
                                "error_estimate", "factorizations", "wall_ms", "cpu_ms"});

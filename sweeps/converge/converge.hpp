@@ -40,6 +40,11 @@ struct ConvergeStudy {
 /// Runs the study. Throws std::runtime_error when the reference itself fails.
 ConvergeStudy run_converge(const Scene& scene, const ConvergeOptions& options);
 
+/// Throws OutputPathUnusable when DIR cannot take a study: it cannot be a folder
+/// (check_output_directory), it holds a run (its manifest.json: the study's files would stand
+/// among the run's results), or a folder stands where the study writes one of its files.
+void check_converge_output(const std::filesystem::path& dir);
+
 /// Writes DIR/converge.csv (method, setting, status, stiffness_N_per_mm, slipped, error,
 /// error_estimate, factorizations, wall_ms, cpu_ms) and DIR/work-precision.svg (error against cpu_ms,
 /// log-log, one line per method), each written aside and renamed.

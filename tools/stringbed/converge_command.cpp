@@ -24,10 +24,10 @@ int converge_command(const ConvergeArgs& args) {
     }
     const std::filesystem::path out =
         args.out_dir.empty() ? std::filesystem::path("results/runs") / (config->name + "-converge") : args.out_dir;
-    // Before the study, which takes seconds to minutes: an --out that cannot be a folder is
-    // refused at once (nothing is created until the study's files are written).
+    // Before the study, which takes seconds to minutes: an --out that cannot take it is refused
+    // at once (nothing is created until the study's files are written).
     try {
-        sweeps::check_output_directory(out);
+        sweeps::check_converge_output(out);
     } catch (const sweeps::OutputPathUnusable& error) {
         report_error(error.what());
         return exit_usage;

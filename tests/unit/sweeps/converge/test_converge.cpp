@@ -3,6 +3,7 @@
 #include "sweeps/converge/converge.hpp"
 #include "engine/solver/simulate.hpp"
 #include "sweeps/io/csv.hpp"
+#include "sweeps/io/partial_file.hpp"
 #include "tests/support/csv_records.hpp"
 #include "tests/support/scratch_dir.hpp"
 
@@ -268,6 +269,27 @@ TEST_CASE("write_converge writes the documented table and an SVG plot, and repla
     write_converge(study, "second", dir);
     CHECK(read_records(dir / "converge.csv").size() == 2);
     CHECK(contains(read_text(dir / "work-precision.svg"), "second"));
+
+    // A folder where the plot goes is refused before anything is written: the earlier study's
+    // table is left as it was, not replaced beside a plot that could not be.
+    const std::string table = read_text(dir / "converge.csv");
+    fs::remove(dir / "work-precision.svg");
+    fs::create_directories(dir / "work-precision.svg" / "x");
+    study.rows = {a, b};
+    CHECK_THROWS_WITH_AS(write_converge(study, "third", dir),
+                         ((dir / "work-precision.svg").string() +
+                          ": a folder, where the study writes a file; move it away or choose another --out")
+                             .c_str(),
+                         OutputPathUnusable);
+    CHECK(read_text(dir / "converge.csv") == table);
+    for (const auto& entry : fs::directory_iterator(dir)) CHECK_FALSE(contains(entry.path().filename().string(), ".partial"));
+
+    // A folder that holds a run: the study would stand among its results.
+    const fs::path run = scratch / "run";
+    fs::create_directories(run);
+    std::ofstream(run / "manifest.json") << "{}";
+    CHECK_THROWS_AS(write_converge(study, "fourth", run), OutputPathUnusable);
+    CHECK_FALSE(fs::exists(run / "converge.csv"));
 }
 
 TEST_CASE("the work-precision plot of a study with nothing to plot on log axes keeps its axes, all finite") {

@@ -161,7 +161,9 @@ public:
         m_names.push_back(std::move(name));
         return m_files.emplace_back(std::move(file));
     }
-    /// Syncs every file, then renames them in the order they were added (the manifest last). A
+    /// Syncs every file, then renames points.csv, then the others in the order they were added
+    /// (the manifest last): a merge stopped between two renames leaves its points.csv, by which
+    /// the next merge knows the other files for a merge's (below). A
     /// manifest of an earlier merge is removed first, so that a rename that fails midway leaves
     /// a directory that does not look finished; then each of `earlier` (the earlier merge's
     /// files) that this merge does not write, so that none is left beside the new results.
@@ -181,8 +183,11 @@ public:
                 throw IoError((dir / name).string() + ": cannot remove an earlier merge's file: " + error.message());
             }
         }
-        for (PartialFile& file : m_files) {
-            file.publish();
+        for (std::size_t k = 0; k < m_files.size(); ++k) {
+            if (m_names[k] == "points.csv") m_files[k].publish();
+        }
+        for (std::size_t k = 0; k < m_files.size(); ++k) {
+            if (m_names[k] != "points.csv") m_files[k].publish();
         }
     }
 
@@ -364,9 +369,22 @@ MergeSummary merge_shards(const fs::path& dir)
         static_cast<std::size_t>(std::find(header.begin(), header.end(), "plan") - header.begin());
 
     if (!fs::exists(dir / "manifest.json")) {
+        bool points = false;
         for (const fs::path& file : {dir / "points.csv", partial_path(dir, "points.csv")}) {
             if (fs::exists(file)) {
                 check_replaceable(file, header, expansion);
+                points = true;
+            }
+        }
+        // Without a run or a merge there (neither a manifest nor a points file), a file under a
+        // name the merge writes is someone else's: it would be replaced, as run refuses to.
+        std::vector<std::string> names{"field.csv", "curve.csv", "summary.csv"};
+        for (const TableSpec& table : config.tables) names.push_back(table.name + ".csv");
+        for (const std::string& name : points ? std::vector<std::string>{} : names) {
+            if (fs::exists(dir / name)) {
+                throw MergeError((dir / name).string() +
+                                 ": the merge writes a file of this name, but the folder holds no run or merge; "
+                                 "move the file away or merge the shards in a folder of their own");
             }
         }
     }

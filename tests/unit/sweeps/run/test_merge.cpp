@@ -175,6 +175,22 @@ TEST_CASE("merge refuses incomplete or inconsistent shards and writes nothing")
             CHECK_FALSE(fs::exists(dir / "points.csv"));
         }
     }
+    SUBCASE("a file under a name the merge writes, in a folder without a run or a merge")
+    {
+        for (const char* name : {"summary.csv", "field.csv"}) {
+            CAPTURE(name);
+            ScratchDir dir;
+            run_shard(config, dir.path(), 0, 2);
+            run_shard(config, dir.path(), 1, 2);
+            std::ofstream(dir / name) << "my own notes\n";
+            CHECK(merge_error(dir.path()) == (dir / name).string() +
+                                                 ": the merge writes a file of this name, but the folder holds no run "
+                                                 "or merge; move the file away or merge the shards in a folder of "
+                                                 "their own");
+            CHECK(read_text(dir / name) == "my own notes\n");
+            CHECK_FALSE(fs::exists(dir / "points.csv"));
+        }
+    }
     SUBCASE("an unfinished shard")
     {
         ScratchDir dir;

@@ -374,6 +374,11 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
         } else if (std::find(columns.begin(), columns.end(), spec.value) == columns.end()) {
             out.push_back({where + "/value", 0, 0, "\"" + spec.value + "\" is not a column of points.csv" +
                                                        suggestion(spec.value, columns)});
+        } else if (spec.value.ends_with("_ms")) {
+            // points.csv is the same bytes on every run but for its timings; a table is all result.
+            out.push_back({where + "/value", 0, 0, "column \"" + spec.value +
+                                                       "\" is a timing (its name ends in _ms), which differs from run "
+                                                       "to run: a table holds results, the same on every run"});
         } else if (!refused(where + "/reduce") && spec.reduce != "count" && !numeric_column(sweep, spec.value)) {
             out.push_back({where + "/value", 0, 0, "column \"" + spec.value + "\" holds text, not numbers: reduce \"" +
                                                        spec.reduce + "\" needs a numeric column (\"count\" counts any)"});

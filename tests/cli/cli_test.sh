@@ -79,9 +79,12 @@ JSON
     expect_exit 0 "$stringbed" plan axes.json
     [[ $(sed -n '/^axes/,/^points/p' stdout | awk '{print $1}' | tr '\n' ' ') == "axes list zip grid points: " ]] ||
         fail "axes not listed list, zip, grid: $(cat stdout)"
-    expect_in stdout "list  1 explicit point"
+    expect_in stdout "list  scene.friction.mu  1 explicit point: {scene.friction.mu=0.1}"
     ! grep -q "1 explicit points" stdout || fail "plural for one list point"
     expect_in stdout "point  parameter_hash  scene.friction.mu  scene.crosses.tension_N  scene.mains.tension_N"
+    # A list's paths and its first entries, each with what it sets.
+    expect_exit 0 "$stringbed" plan axes.json --set 'sweep.list=[{}, {"scene.friction.mu": 0.3}, {"scene.friction.mu": 0.1, "scene.load.angle_deg": 20}, {"scene.load.angle_deg": 10}]'
+    expect_in stdout "list  scene.friction.mu, scene.load.angle_deg  4 explicit points: {}, {scene.friction.mu=0.3}, {scene.friction.mu=0.1, scene.load.angle_deg=20}, ..."
     # A point far slower than the calibration waits for (hours): plan gives a lower bound in
     # about 3 s instead of running it.
     expect_exit 0 timeout 30 "$stringbed" plan --set scene.bed.mains=400 --set scene.bed.crosses=400 \

@@ -72,8 +72,28 @@ int plan_command(const PlanArgs& args)
     if (config->sweep.grid.empty() && config->sweep.zip.empty() && config->sweep.list.empty()) {
         std::cout << "  (none: one point)\n";
     }
-    if (!config->sweep.list.empty()) {
-        std::cout << "  list  " << count_of(config->sweep.list.size(), "explicit point") << '\n';
+    if (const auto& list = config->sweep.list; !list.empty()) {
+        // The paths the entries set, in the points' column order, and the first entries, each
+        // with what it sets ({} keeps the base scene).
+        const std::size_t list_paths =
+            expansion.paths().size() - config->sweep.zip.size() - config->sweep.grid.size();
+        std::string paths;
+        for (std::size_t k = 0; k < list_paths; ++k) paths += (k == 0 ? "" : ", ") + expansion.paths()[k];
+        std::string entries;
+        constexpr std::size_t shown_entries = 3;
+        for (std::size_t i = 0; i < list.size() && i < shown_entries; ++i) {
+            std::string entry;
+            for (std::size_t k = 0; k < list_paths; ++k) {
+                const std::string& path = expansion.paths()[k];
+                if (list[i].contains(path)) {
+                    entry += (entry.empty() ? "" : ", ") + path + "=" + sweeps::parameter_cell(list[i].at(path));
+                }
+            }
+            entries += (i == 0 ? "{" : ", {") + entry + "}";
+        }
+        if (list.size() > shown_entries) entries += ", ...";
+        std::cout << "  list  " << (paths.empty() ? "(no path)" : paths) << "  "
+                  << count_of(list.size(), "explicit point") << ": " << entries << '\n';
     }
     print_axes("zip ", config->sweep.zip);
     print_axes("grid", config->sweep.grid);

@@ -136,11 +136,11 @@ int main(int argc, char** argv)
     CLI::App* compare_cmd = app.add_subcommand("compare", "Compare two result files or directories");
     compare_cmd->add_option("A", compare.a, "First CSV file or result directory")->required();
     compare_cmd->add_option("B", compare.b, "Second CSV file or result directory")->required();
-    compare_cmd->add_option("--rtol", compare.rtol, "Relative tolerance: X, or COLUMN=X (repeatable)")
+    compare_cmd->add_option("--rtol", compare.rtol, "Relative tolerance: X, or COLUMN=X (repeatable; default 1e-9)")
         ->allow_extra_args(false);
-    compare_cmd->add_option("--atol", compare.atol, "Absolute tolerance: X, or COLUMN=X (repeatable)")
+    compare_cmd->add_option("--atol", compare.atol, "Absolute tolerance: X, or COLUMN=X (repeatable; default 1e-12)")
         ->allow_extra_args(false);
-    compare_cmd->add_option("--max-reported", compare.max_reported, "Difference lines printed")
+    compare_cmd->add_option("--max-reported", compare.max_reported, "Difference lines printed (default 20; the rest are counted)")
         ->check(count_check());
 
     BedArgs bed;

@@ -262,6 +262,14 @@ bool cells_equal(const std::string& a, const std::string& b, Kind kind, double r
 }
 
 /// The `point` cells of a table when they identify its rows (present, non-empty and unique).
+/// A `point` cell as a key: an integer in its canonical form ("01" is point 1, as the column
+/// compares), anything else as written.
+std::string point_key(const std::string& cell)
+{
+    auto canonical = decimal_integer(cell);
+    return canonical ? std::move(*canonical) : cell;
+}
+
 std::optional<std::unordered_map<std::string, std::size_t>> point_index(const Table& table)
 {
     const auto it = std::find(table.header.begin(), table.header.end(), "point");
@@ -272,7 +280,7 @@ std::optional<std::unordered_map<std::string, std::size_t>> point_index(const Ta
     std::unordered_map<std::string, std::size_t> index;
     for (std::size_t row = 0; row < table.rows.size(); ++row) {
         const std::string& cell = table.rows[row][column];
-        if (cell.empty() || !index.try_emplace(cell, row).second) {
+        if (cell.empty() || !index.try_emplace(point_key(cell), row).second) {
             return std::nullopt;
         }
     }
@@ -362,7 +370,7 @@ void compare_tables(const std::string& label, const Table& a, const Table& b,
             std::find(b.header.begin(), b.header.end(), "point") - b.header.begin());
         for (std::size_t row = 0; row < a.rows.size(); ++row) {
             const std::string& point = a.rows[row][point_a];
-            const auto it = index_b->find(point);
+            const auto it = index_b->find(point_key(point));
             if (it == index_b->end()) {
                 report.difference(label + ": point=" + point + ": row only in A");
             } else {
@@ -370,7 +378,7 @@ void compare_tables(const std::string& label, const Table& a, const Table& b,
             }
         }
         for (const auto& row : b.rows) {
-            if (!index_a->contains(row[point_b])) {
+            if (!index_a->contains(point_key(row[point_b]))) {
                 report.difference(label + ": point=" + row[point_b] + ": row only in B");
             }
         }

@@ -185,6 +185,10 @@ TEST_CASE("compare: text compares exactly")
 TEST_CASE("compare: rows pair up by point, and missing rows and columns are differences")
 {
     CHECK(compare_texts("point,v\n0,1\n1,2\n", "point,v\n1,2\n0,1\n").code == compare_equal);
+    // A point written with a leading zero is that point, as the column compares.
+    CHECK(compare_texts("point,v\n0,1\n1,2\n", "point,v\n01,2\n00,1\n").code == compare_equal);
+    // ... and two cells that are one point do not identify rows: they pair by position.
+    CHECK(compare_texts("point,v\n1,1\n01,2\n", "point,v\n1,1\n01,2\n").code == compare_equal);
 
     auto outcome = compare_texts("point,v\n0,1\n1,2\n", "point,v\n0,1\n");
     CHECK(outcome.code == compare_different);

@@ -19,9 +19,17 @@ done
 [ ${#missing[@]} -eq 0 ] && exit 0
 
 echo "setup: installing ${missing[*]}" >&2
-sudo=()
-[ "$(id -u)" -eq 0 ] || sudo=(sudo)
-export DEBIAN_FRONTEND=noninteractive
-"${sudo[@]}" apt-get update -qq
-# Slurm's and munge's packages try to start their services; the tests start their own.
-"${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+# As root directly, else through sudo; env carries the variable past sudo's reset environment.
+as_root=(env DEBIAN_FRONTEND=noninteractive)
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || {
+    echo "setup: not root and no sudo: run tools/setup.sh as root, or install: ${missing[*]}" >&2
+    exit 1
+  }
+  as_root=(sudo "${as_root[@]}")
+fi
+# Wait for a package manager already at work (a fresh machine's automatic upgrades) rather than
+# fail on its lock.
+apt=(apt-get -o DPkg::Lock::Timeout=600)
+"${as_root[@]}" "${apt[@]}" update -qq
+"${as_root[@]}" "${apt[@]}" install -y -qq --no-install-recommends "${missing[@]}" >&2

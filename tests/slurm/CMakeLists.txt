@@ -12,7 +12,7 @@ add_test(NAME slurm.array_and_merge
           ${stringbed_binary}
           ${CMAKE_CURRENT_SOURCE_DIR}/sweep.json
           ${PROJECT_SOURCE_DIR}/tools/slurm/submit.sh)
-set_tests_properties(slurm.array_and_merge PROPERTIES TIMEOUT 240 LABELS slurm)
+set_tests_properties(slurm.array_and_merge PROPERTIES TIMEOUT 240 LABELS slurm SKIP_RETURN_CODE 77)
 
 # submit.sh's own checks, against stand-ins for sbatch and scontrol: no cluster needed.
 add_test(NAME slurm.submit_checks

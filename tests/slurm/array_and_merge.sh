@@ -35,7 +35,11 @@ submit=$3
 [ -x "$stringbed" ] || fail "stringbed binary '$stringbed' is missing or not executable (build the stringbed target)"
 [ -r "$config" ] || fail "cannot read config '$config'"
 [ -r "$submit" ] || fail "cannot read '$submit'"
-[ "$(id -u)" -eq 0 ] || fail "must run as root: munged and slurmd are started by this test"
+if [ "$(id -u)" -ne 0 ]; then
+    # ctest shows it as skipped (SKIP_RETURN_CODE), not passed: CI runs it as root.
+    log "SKIPPED: needs root, to start munged, slurmctld and slurmd"
+    exit 77
+fi
 for tool in mungekey munged munge unmunge slurmctld slurmd sbatch squeue sinfo scontrol scancel; do
     command -v "$tool" >/dev/null \
         || fail "'$tool' not found: install munge and slurm-wlm (tools/setup.sh)"

@@ -21,11 +21,19 @@
 namespace stringbed::sweeps {
 namespace {
 
-/// Result columns that hold counts or indices, compared exactly whatever their cells look like
-/// and whatever the tolerance. Any other column of numbers compares with tolerances, whole
-/// numbers too: a stiffness of exactly 50 N/mm is written "50".
-constexpr std::array<std::string_view, 8> integer_columns{
-    "point", "slipped", "crossings", "increments", "factorizations", "solves", "load_main", "load_cross"};
+/// Columns of the files the tool writes that hold counts or indices (points.csv, field.csv,
+/// curve.csv, summary.csv): compared exactly whatever the tolerance.
+constexpr std::array<std::string_view, 14> integer_columns{
+    "point",     "slipped",   "crossings", "increments", "factorizations", "solves",       "load_main",
+    "load_cross", "main",     "cross",     "step",       "count",          "point_of_min", "point_of_max"};
+
+/// Columns of the files the tool writes that hold measured or computed numbers (points.csv,
+/// field.csv, curve.csv, summary.csv, converge.csv): compared with the tolerance even when every
+/// cell is a whole number, as a stiffness of exactly 50 N/mm is written "50".
+constexpr std::array<std::string_view, 22> number_columns{
+    "stiffness_N_per_mm", "stiffness_lb_per_in", "deflection_mm", "max_slide_mm", "mean_main_spacing_mm",
+    "mean_cross_spacing_mm", "bed_area_mm2", "stiffness_error", "deflection_error", "residual", "condition",
+    "x_mm", "y_mm", "ux_mm", "uy_mm", "uz_mm", "force_N", "min", "mean", "max", "error", "error_estimate"};
 
 struct Table {
     std::vector<std::string> header;
@@ -85,10 +93,14 @@ std::optional<std::string> decimal_integer(std::string_view cell)
     return (negative && digits != "0" ? "-" : "") + std::string(digits);
 }
 
-/// |a - b| / max(|a|, |b|) of two different canonical decimal_integer strings, to about 15
-/// digits at any length: with the digits themselves, since beyond 2^53 two integers that differ
-/// can be one double, and beyond 1e308 none is.
-double integer_relative_difference(const std::string& a, const std::string& b)
+/// How far apart two different canonical decimal_integer strings are, from the digits
+/// themselves (beyond 2^53 two integers that differ can be one double, and beyond 1e308 none is),
+/// each to about 15 digits: |a - b|, max(|a|, |b|) (either infinite beyond the largest double)
+/// and their ratio (finite at any length).
+struct IntegerGap {
+    double difference, magnitude, relative;
+};
+IntegerGap integer_gap(const std::string& a, const std::string& b)
 {
     const bool neg_a = a.front() == '-', neg_b = b.front() == '-';
     std::string x = a.substr(neg_a ? 1 : 0), y = b.substr(neg_b ? 1 : 0);  // magnitudes
@@ -116,17 +128,33 @@ double integer_relative_difference(const std::string& a, const std::string& b)
     };
     int e_d = 0, e_x = 0;
     const double m_d = leading(d, e_d), m_x = leading(x, e_x);
-    return m_d / m_x * std::pow(10.0, e_d - e_x);
+    return {m_d * std::pow(10.0, e_d), m_x * std::pow(10.0, e_x), m_d / m_x * std::pow(10.0, e_d - e_x)};
 }
 
-/// How a column compares: integer when named so, number when every non-empty cell of both files
-/// is a number, text otherwise.
+/// |a - b| <= atol + rtol * max(|a|, |b|), given the difference, the larger magnitude and their
+/// ratio: as written while the difference is finite (atol and the difference in the same unit:
+/// 7 against 4 at atol 3 is equal), else divided by the magnitude (1e308 against -1e308).
+bool within(double difference, double magnitude, double relative, double rtol, double atol)
+{
+    if (std::isfinite(difference) && std::isfinite(magnitude)) {
+        return difference <= atol + rtol * magnitude;
+    }
+    return relative <= rtol + (std::isfinite(magnitude) ? atol / magnitude : 0.0);
+}
+
+/// How a column compares: integer when it is a count by name; else, when every non-empty cell
+/// of both files is a number, a number column, unless it is none of the tool's number columns,
+/// has no tolerance of its own (`tolerance_given`) and every cell is a whole number (a table of
+/// counts, a swept count): then integer. Text otherwise.
 Kind kind_of(std::string_view name, const Table& a, std::size_t column_a, const Table& b,
-             std::size_t column_b)
+             std::size_t column_b, bool tolerance_given)
 {
     if (std::find(integer_columns.begin(), integer_columns.end(), name) != integer_columns.end()) {
         return Kind::integer;
     }
+    const bool measured =
+        tolerance_given || std::find(number_columns.begin(), number_columns.end(), name) != number_columns.end();
+    bool all_integers = true;
     bool any_cell = false;
     const auto scan = [&](const Table& table, std::size_t column) {
         for (const auto& row : table.rows) {
@@ -135,8 +163,11 @@ Kind kind_of(std::string_view name, const Table& a, std::size_t column_a, const 
                 continue;
             }
             any_cell = true;
-            if (!decimal_integer(cell) && !parse_double(cell)) {
-                return false;
+            if (!decimal_integer(cell)) {
+                all_integers = false;
+                if (!parse_double(cell)) {
+                    return false;
+                }
             }
         }
         return true;
@@ -144,7 +175,10 @@ Kind kind_of(std::string_view name, const Table& a, std::size_t column_a, const 
     if (!scan(a, column_a) || !scan(b, column_b)) {
         return Kind::text;
     }
-    return any_cell ? Kind::number : Kind::text;
+    if (!any_cell) {
+        return Kind::text;
+    }
+    return all_integers && !measured ? Kind::integer : Kind::number;
 }
 
 std::string scientific(double value)
@@ -220,7 +254,7 @@ bool cells_equal(const std::string& a, const std::string& b, Kind kind, double r
             if (*x == *y) {
                 return true;
             }
-            relative = scientific(integer_relative_difference(*x, *y));
+            relative = scientific(integer_gap(*x, *y).relative);
         }
         return false;
     }
@@ -232,13 +266,11 @@ bool cells_equal(const std::string& a, const std::string& b, Kind kind, double r
         if (*i == *j) {
             return true;
         }
-        const double relative_difference = integer_relative_difference(*i, *j);
-        // Beyond the largest double the scale is infinite, and atol adds nothing.
-        const double scale = x && y ? std::max(std::abs(*x), std::abs(*y)) : std::numeric_limits<double>::infinity();
-        if (relative_difference <= atol / scale + rtol) {
+        const IntegerGap gap = integer_gap(*i, *j);
+        if (within(gap.difference, gap.magnitude, gap.relative, rtol, atol)) {
             return true;
         }
-        relative = scientific(relative_difference);
+        relative = scientific(gap.relative);
         return false;
     }
     if (!x || !y) {
@@ -251,17 +283,16 @@ bool cells_equal(const std::string& a, const std::string& b, Kind kind, double r
     if (scale == 0.0) {
         return true;  // 0 and -0
     }
-    // |a - b| <= atol + rtol * scale, with both sides divided by scale: the difference of two
-    // numbers near the largest double does not overflow (1e308 against -1e308 differ by 2).
+    // The ratio divides each by the scale first: the difference of two numbers near the largest
+    // double overflows (1e308 against -1e308 differ by 2 in it).
     const double relative_difference = std::abs(*x / scale - *y / scale);
-    if (relative_difference <= atol / scale + rtol) {
+    if (within(std::abs(*x - *y), scale, relative_difference, rtol, atol)) {
         return true;
     }
     relative = scientific(relative_difference);
     return false;
 }
 
-/// The `point` cells of a table when they identify its rows (present, non-empty and unique).
 /// A `point` cell as a key: an integer in its canonical form ("01" is point 1, as the column
 /// compares), anything else as written.
 std::string point_key(const std::string& cell)
@@ -270,6 +301,8 @@ std::string point_key(const std::string& cell)
     return canonical ? std::move(*canonical) : cell;
 }
 
+/// The `point` cells of a table, as keys, when they identify its rows (present, non-empty and
+/// unique).
 std::optional<std::unordered_map<std::string, std::size_t>> point_index(const Table& table)
 {
     const auto it = std::find(table.header.begin(), table.header.end(), "point");
@@ -347,7 +380,8 @@ void compare_tables(const std::string& label, const Table& a, const Table& b,
             continue;
         }
         const auto j = static_cast<std::size_t>(it - b.header.begin());
-        columns.push_back({name, i, j, kind_of(name, a, i, b, j), options.rtol_of(name),
+        const bool own_tolerance = options.column_rtol.contains(name) || options.column_atol.contains(name);
+        columns.push_back({name, i, j, kind_of(name, a, i, b, j, own_tolerance), options.rtol_of(name),
                            options.atol_of(name)});
     }
     for (const auto& name : b.header) {

@@ -58,11 +58,13 @@ TEST_CASE("--shard K/N parses and rejects")
     CHECK_FALSE(parse_shard_dir_name("shard-4-of-4", parsed));
     CHECK_FALSE(parse_shard_dir_name("points.csv", parsed));
     // Only the names a run writes: no leading zeros, sign or space.
+    REQUIRE(parse_shard_dir_name("shard-2-of-5", parsed));
     CHECK_FALSE(parse_shard_dir_name("shard-03-of-4", parsed));
     CHECK_FALSE(parse_shard_dir_name("shard-3-of-04", parsed));
     CHECK_FALSE(parse_shard_dir_name("shard-+3-of-4", parsed));
     CHECK_FALSE(parse_shard_dir_name("shard-3-of-4 ", parsed));
-    CHECK(parsed.index == 3);  // untouched by a name that is not one
+    CHECK(parsed.index == 2);  // untouched by a name that is not one
+    CHECK(parsed.count == 5);
 }
 
 TEST_CASE("--shard slurm reads the array task")

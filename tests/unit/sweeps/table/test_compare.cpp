@@ -121,13 +121,17 @@ TEST_CASE("compare: tolerance options, default and per column")
     CHECK_MESSAGE(outcome.text.empty(), outcome.text);
 }
 
-TEST_CASE("compare: count columns compare exactly at any tolerance, other whole numbers with it")
+TEST_CASE("compare: count columns compare exactly at any tolerance, measured ones with it")
 {
     CompareOptions loose;
     loose.set_rtol("0.5");
-    // slipped, load_main and the other counts and indices compare exactly by name.
-    CHECK(compare_texts("point,slipped\n0,3\n", "point,slipped\n0,4\n", loose).code == compare_different);
-    CHECK(compare_texts("point,load_main\n0,7\n", "point,load_main\n0,8\n", loose).code == compare_different);
+    // The counts and indices of the files the tool writes compare exactly by name.
+    for (const char* count : {"slipped", "load_main", "main", "cross", "step", "count", "point_of_max"}) {
+        CAPTURE(count);
+        const std::string column = count;
+        CHECK(compare_texts("point," + column + "\n0,3\n", "point," + column + "\n0,4\n", loose).code ==
+              compare_different);
+    }
     // A tolerance for one of them is refused: it would loosen nothing.
     CompareOptions slipped;
     slipped.set_rtol("slipped=0.5");
@@ -135,42 +139,74 @@ TEST_CASE("compare: count columns compare exactly at any tolerance, other whole 
     CHECK(refused.code == compare_unreadable);
     CHECK_MESSAGE(refused.error == "--rtol slipped=...: slipped holds counts or indices, which compare exactly",
                   refused.error);
-    // Any other column of numbers takes the tolerance, whole numbers too: a stiffness of exactly
-    // 50 N/mm is written "50". 3 against 4 differ by 1/4, within 0.5; 50 against 51 by 1/51.
-    CHECK(compare_texts("point,n\n0,3\n1,7\n", "point,n\n0,4\n1,7\n", loose).code == compare_equal);
-    CHECK(compare_texts("point,n\n0,3\n1,7\n", "point,n\n0,4\n1,7\n").code == compare_different);
-    CompareOptions stiffness;
-    stiffness.set_rtol("stiffness_N_per_mm=0.1");
-    CHECK(compare_texts("point,stiffness_N_per_mm\n0,50\n", "point,stiffness_N_per_mm\n0,51\n", stiffness).code ==
+    // The tool's measured columns take the tolerance, whole numbers too: a stiffness of exactly
+    // 50 N/mm is written "50". 50 against 51 differ by 1/51.
+    CompareOptions tenth;
+    tenth.set_rtol("0.1");
+    CHECK(compare_texts("point,stiffness_N_per_mm\n0,50\n", "point,stiffness_N_per_mm\n0,51\n", tenth).code ==
           compare_equal);
     CHECK(compare_texts("point,stiffness_N_per_mm\n0,50\n", "point,stiffness_N_per_mm\n0,51\n").code ==
           compare_different);
-    // Whole numbers beyond 64 bits and beyond what a double tells apart: the relative difference
-    // from the digits, 1 / 123456789012345678901235 = 8.1e-24, different with no tolerance.
+    // Another column of whole numbers (a table of counts, a swept count) compares exactly, unless
+    // a tolerance names it.
+    CHECK(compare_texts("point,n\n0,3\n1,7\n", "point,n\n0,4\n1,7\n", loose).code == compare_different);
+    CompareOptions n_loose;
+    n_loose.set_rtol("n=0.5");
+    CHECK(compare_texts("point,n\n0,3\n1,7\n", "point,n\n0,4\n1,7\n", n_loose).code == compare_equal);
+    CompareOptions n_atol;
+    n_atol.set_atol("n=1");
+    CHECK(compare_texts("point,n\n0,3\n1,7\n", "point,n\n0,4\n1,7\n", n_atol).code == compare_equal);
+    // One cell with a decimal point makes it a number column.
+    CHECK(compare_texts("point,n\n0,3\n1,7.5\n", "point,n\n0,4\n1,7.5\n", loose).code == compare_equal);
+    // Whole numbers beyond 64 bits and beyond what a double tells apart: digit by digit, and the
+    // relative difference from the digits, 1 / 123456789012345678901235 = 8.1e-24.
+    const Outcome big =
+        compare_texts("point,n\n0,123456789012345678901234\n", "point,n\n0,123456789012345678901235\n", loose);
+    CHECK(big.code == compare_different);
+    CHECK_MESSAGE(contains(big.text, "(relative difference 8.10e-24)"), big.text);
+    // ... within a tolerance of their own; different with none.
     CompareOptions exact;
     exact.set_rtol("0");
     exact.set_atol("0");
-    const Outcome big =
-        compare_texts("point,n\n0,123456789012345678901234\n", "point,n\n0,123456789012345678901235\n", exact);
-    CHECK(big.code == compare_different);
-    CHECK_MESSAGE(contains(big.text, "(relative difference 8.10e-24)"), big.text);
-    CHECK(compare_texts("point,n\n0,123456789012345678901234\n", "point,n\n0,123456789012345678901235\n")
-              .code == compare_equal);  // within the default rtol of 1e-9
+    const auto big_number = [](const std::string& value) { return "point,deflection_mm\n0," + value + "\n"; };
+    CHECK(compare_texts(big_number("123456789012345678901234"), big_number("123456789012345678901235")).code ==
+          compare_equal);
+    CHECK(compare_texts(big_number("123456789012345678901234"), big_number("123456789012345678901235"), exact).code ==
+          compare_different);
     // Opposite signs: (5e22 + 5e22) / 5e22 = 2.
     CHECK_MESSAGE(contains(compare_texts("point,n\n0,50000000000000000000000\n", "point,n\n0,-50000000000000000000000\n",
                                          loose).text,
                            "(relative difference 2.00e+00)"),
                   "opposite signs");
-    CHECK(compare_texts("point,n\n0,-18446744073709551617\n", "point,n\n0,-18446744073709551616\n", exact)
-              .code == compare_different);
+    CHECK(compare_texts("point,n\n0,-18446744073709551617\n", "point,n\n0,-18446744073709551616\n").code ==
+          compare_different);
     const std::string huge(400, '7');  // beyond the largest double: 7...7 against 7...78, R = 0.9
     const Outcome beyond = compare_texts("point,n\n0," + huge + "\n", "point,n\n0," + huge + "8\n", loose);
     CHECK(beyond.code == compare_different);
     CHECK_MESSAGE(contains(beyond.text, "(relative difference 9.00e-01)"), beyond.text);
-    CHECK(compare_texts("point,n\n0," + huge + "\n", "point,n\n0,000" + huge + "\n", exact).code == compare_equal);
+    CHECK(compare_texts(big_number(huge), big_number(huge + "8"), loose).code == compare_different);
+    CHECK(compare_texts(big_number(huge), big_number("000" + huge), exact).code == compare_equal);
     // The same integer written with leading zeros or as -0 is the same integer.
-    CHECK(compare_texts("point,n\n0,007\n1,0\n", "point,n\n0,7\n1,-0\n", exact).code == compare_equal);
+    CHECK(compare_texts("point,n\n0,007\n1,0\n", "point,n\n0,7\n1,-0\n").code == compare_equal);
     CHECK(compare_texts("point,slipped\n0,007\n1,0\n", "point,slipped\n0,7\n1,-0\n").code == compare_equal);
+}
+
+TEST_CASE("compare: atol is in the column's unit, whole numbers or not")
+{
+    // |7 - 4| = 3 <= atol 3: equal however the numbers are written, near 1e20 too.
+    CompareOptions options;
+    options.set_rtol("0");
+    options.set_atol("3");
+    const auto file = [](const std::string& value) { return "point,deflection_mm\n0," + value + "\n"; };
+    CHECK(compare_texts(file("7"), file("4"), options).code == compare_equal);
+    CHECK(compare_texts(file("7.0"), file("4.0"), options).code == compare_equal);
+    CHECK(compare_texts(file("7"), file("3"), options).code == compare_different);
+    CompareOptions seven;
+    seven.set_rtol("0");
+    seven.set_atol("7");
+    CHECK(compare_texts(file("100000000000000000007"), file("100000000000000000000"), seven).code == compare_equal);
+    CHECK(compare_texts(file("100000000000000000008"), file("100000000000000000000"), seven).code ==
+          compare_different);
 }
 
 TEST_CASE("compare: text compares exactly")
@@ -187,8 +223,9 @@ TEST_CASE("compare: rows pair up by point, and missing rows and columns are diff
     CHECK(compare_texts("point,v\n0,1\n1,2\n", "point,v\n1,2\n0,1\n").code == compare_equal);
     // A point written with a leading zero is that point, as the column compares.
     CHECK(compare_texts("point,v\n0,1\n1,2\n", "point,v\n01,2\n00,1\n").code == compare_equal);
-    // ... and two cells that are one point do not identify rows: they pair by position.
-    CHECK(compare_texts("point,v\n1,1\n01,2\n", "point,v\n1,1\n01,2\n").code == compare_equal);
+    // ... and two cells that are one point do not identify rows: they pair by position (by the
+    // cells as written, 1 with 1 and 01 with 01, these would be equal).
+    CHECK(compare_texts("point,v\n1,1\n01,2\n", "point,v\n01,2\n1,1\n").code == compare_different);
 
     auto outcome = compare_texts("point,v\n0,1\n1,2\n", "point,v\n0,1\n");
     CHECK(outcome.code == compare_different);

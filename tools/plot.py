@@ -1044,15 +1044,19 @@ def cmd_workprecision(args):
     table = read_table(args.table, WORK_PRECISION_COLUMNS)
     # CPU time, when the table has it, is what a point costs whatever else the machine is doing.
     time_column = "cpu_ms" if "cpu_ms" in table.header else "wall_ms"
-    methods, skipped = {}, 0
+    methods, skipped, with_error = {}, 0, 0
     for i, row in enumerate(table.rows):
         error, wall = table.number(i, "error"), table.number(i, time_column)
-        if not (math.isfinite(error) and error > 0 and math.isfinite(wall) and wall > 0):
+        positive_error = math.isfinite(error) and error > 0
+        with_error += positive_error
+        if not (positive_error and math.isfinite(wall) and wall > 0):
             skipped += 1
             continue
         methods.setdefault(row["method"], []).append((wall, error, row["setting"]))
     if not table.rows:
         raise PlotError(f"{table.path}: no rows below the header")
+    if not methods and with_error:
+        raise PlotError(f"{table.path}: no row with both a positive error and a positive {time_column}")
     fig, ax = plt.subplots(figsize=(FIGURE_WIDTH_IN, 5.6), layout="constrained")
     if not methods:
         # A scene without in-plane motion is linear: every setting is exact but for rounding, and
@@ -1077,7 +1081,7 @@ def cmd_workprecision(args):
     scene = scene_name(directory) if os.path.isfile(os.path.join(directory, "manifest.json")) else \
         os.path.splitext(os.path.basename(args.table))[0]
     ax.set_title(title_with(scene, "work-precision (lower left is better)"))
-    if skipped and methods:
+    if skipped:
         note(fig, f"{skipped} row{'s' if skipped != 1 else ''} without a positive error or time left out")
     save(fig, args.out, args.dpi)
 

@@ -250,6 +250,7 @@ def errors():
         ("a heat map with two points per crossing", ["heatmap", data("tension")], "--where"),
         ("a table without the columns", ["workprecision", data("map", "points.csv")], '"method"'),
         ("a folder for a table", ["workprecision", data("map")], "a folder, expected a CSV file"),
+        ("errors but no times", ["workprecision", out("untimed.csv")], "no row with both a positive error and a positive"),
         ("an unknown output type", ["curves", data("tension"), "--out", out("curves.jpg")], ".png"),
         ("a --where value no point has", ["series", data("tension"), "--x", "scene.mains.tension_N", "--y", "slipped",
                                           "--where", "scene.mains.tension_N=1"], "150"),
@@ -269,6 +270,18 @@ def errors():
         ("no --out", ["curves", data("tension")], "--out"),
         ("an option's bad value", ["slipmap", data("oblique"), "--point", "x"], "--point"),
     ]
+    # A study whose errors are all positive but whose times are all 0: not an exact study.
+    with open(data("converge.csv"), encoding="utf-8") as f:
+        header, *rows = f.read().splitlines()
+    columns = header.split(",")
+    with open(out("untimed.csv"), "w", encoding="utf-8") as f:
+        f.write(header + "\n")
+        for row in rows:
+            fields = row.split(",")
+            for name in ("wall_ms", "cpu_ms"):
+                if name in columns:
+                    fields[columns.index(name)] = "0"
+            f.write(",".join(fields) + "\n")
     # The oblique scene's bed with every string 1 mm further on: as many crossings, elsewhere.
     with open(data("oblique", "bed.csv"), encoding="utf-8") as f:
         header, *rows = f.read().splitlines()

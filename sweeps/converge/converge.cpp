@@ -186,10 +186,21 @@ ConvergeStudy run_converge(const Scene& scene, const ConvergeOptions& options) {
 void check_converge_output(const std::filesystem::path& dir) {
     check_output_directory(dir);
     std::error_code error;
-    if (std::filesystem::exists(dir / "manifest.json", error)) {
-        throw OutputPathUnusable(dir.string() +
-                                 " holds a run (manifest.json): a study there would stand among its results; "
-                                 "choose another --out");
+    // A run's folder, finished or not, or one its shards run in (a merge will write there).
+    std::string run;
+    for (const char* name : {"manifest.json", "points.csv", ".points.csv.partial"})
+        if (run.empty() && std::filesystem::exists(std::filesystem::symlink_status(dir / name, error))) run = name;
+    if (run.empty() && std::filesystem::is_directory(dir, error)) {
+        for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+            if (entry.path().filename().string().starts_with("shard-")) {
+                run = entry.path().filename().string();
+                break;
+            }
+        }
+    }
+    if (!run.empty()) {
+        throw OutputPathUnusable(dir.string() + " holds a run (" + run +
+                                 "): a study there would stand among its results; choose another --out");
     }
     for (const char* name : {"converge.csv", "work-precision.svg"}) {
         // An earlier study's file is replaced; a folder under its name cannot be, and would fail

@@ -41,8 +41,9 @@ struct ConvergeStudy {
 ConvergeStudy run_converge(const Scene& scene, const ConvergeOptions& options);
 
 /// Throws OutputPathUnusable when DIR cannot take a study: it cannot be a folder
-/// (check_output_directory), it holds a run (its manifest.json: the study's files would stand
-/// among the run's results), or a folder stands where the study writes one of its files.
+/// (check_output_directory), it holds a run (its manifest.json, its points file or partial file,
+/// or shard folders: the study's files would stand among the run's results), or a folder stands
+/// where the study writes one of its files.
 void check_converge_output(const std::filesystem::path& dir);
 
 /// Writes DIR/converge.csv (method, setting, status, stiffness_N_per_mm, slipped, error,

@@ -461,6 +461,10 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     // Without a run there, a file under a name the run writes is someone else's: the run would
     // overwrite it, or leave it beside its results as if it were one of them.
     if (!finished && !partial && !loose) {
+        // A converge study's folder: the run's results would stand beside the study.
+        if (fs::exists(dir / "converge.csv")) {
+            throw OutputExists(dir.string() + " holds a converge study (converge.csv); choose a new --out");
+        }
         for (const std::string& name : result_names(config, options.shard.has_value())) {
             if (fs::exists(dir / name)) {
                 throw OutputExists((dir / name).string() +

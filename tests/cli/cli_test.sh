@@ -276,6 +276,10 @@ unwritable_output)
     # gives way under 1e5 N at 30 degrees, exit 1 once studied), the --out comes first.
     expect_exit 2 "$stringbed" converge --set scene.load.force_N=100000 --set scene.load.angle_deg=30 --out file
     expect_in stderr "file: cannot create the output directory: it is a file, not a directory"
+    # ... and so is a run's folder.
+    mkdir ran && echo '{}' >ran/manifest.json
+    expect_exit 2 "$stringbed" converge --set scene.load.force_N=100000 --set scene.load.angle_deg=30 --out ran
+    expect_in stderr "ran holds a run (manifest.json): a study there would stand among its results; choose another --out"
     # A name longer than the file system takes: the path and the reason, not the library's wording.
     long_name=$(printf 'a%.0s' {1..300})
     expect_exit 3 "$stringbed" run --out "$long_name"

@@ -284,12 +284,25 @@ TEST_CASE("write_converge writes the documented table and an SVG plot, and repla
     CHECK(read_text(dir / "converge.csv") == table);
     for (const auto& entry : fs::directory_iterator(dir)) CHECK_FALSE(contains(entry.path().filename().string(), ".partial"));
 
-    // A folder that holds a run: the study would stand among its results.
-    const fs::path run = scratch / "run";
-    fs::create_directories(run);
-    std::ofstream(run / "manifest.json") << "{}";
-    CHECK_THROWS_AS(write_converge(study, "fourth", run), OutputPathUnusable);
-    CHECK_FALSE(fs::exists(run / "converge.csv"));
+    // A folder that holds a run, finished or not, or a sweep's shards: the study would stand
+    // among its results.
+    for (const char* held : {"manifest.json", "points.csv", ".points.csv.partial", "shard-0-of-2/"}) {
+        CAPTURE(held);
+        const fs::path run = scratch / "run";
+        fs::remove_all(run);
+        fs::create_directories(run);
+        const std::string name = held;
+        if (name.ends_with("/"))
+            fs::create_directories(run / name);
+        else
+            std::ofstream(run / name) << "{}";
+        CHECK_THROWS_WITH_AS(write_converge(study, "fourth", run),
+                             (run.string() + " holds a run (" + name.substr(0, name.find('/')) +
+                              "): a study there would stand among its results; choose another --out")
+                                 .c_str(),
+                             OutputPathUnusable);
+        CHECK_FALSE(fs::exists(run / "converge.csv"));
+    }
 }
 
 TEST_CASE("the work-precision plot of a study with nothing to plot on log axes keeps its axes, all finite") {

@@ -360,6 +360,24 @@ TEST_CASE("a file under a result's name in a folder without a run is refused, wi
     }
 }
 
+TEST_CASE("a converge study's folder is refused, with or without resume")
+{
+    const Config config = small_config();
+    for (const bool resume : {false, true}) {
+        CAPTURE(resume);
+        ScratchDir dir;
+        write(dir / "converge.csv", "method,setting\n");
+        try {
+            sweep_into(config, dir.path(), 2, resume);
+            FAIL("expected OutputExists");
+        } catch (const OutputExists& error) {
+            CHECK(std::string(error.what()) == dir.path().string() + " holds a converge study (converge.csv); choose a new --out");
+        }
+        CHECK_FALSE(fs::exists(dir / "points.csv"));
+        CHECK_FALSE(fs::exists(partial_path(dir.path(), "points.csv")));
+    }
+}
+
 TEST_CASE("a loose result that is a symbolic link is refused by resume, and the folder left as it was")
 {
     // A run that died between renaming points.csv and writing its manifest leaves loose files,

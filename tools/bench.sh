@@ -23,7 +23,9 @@ while (($#)); do
     case "$1" in
         --no-sweep) sweep=0 ;;
         --no-engine) engine=0 ;;
-        --sweep-repeats) sweep_repeats=$2; shift ;;
+        --sweep-repeats)
+            [[ ${2:-} =~ ^[1-9][0-9]*$ ]] || { echo "bench.sh: --sweep-repeats takes a count of 1 or more" >&2; exit 2; }
+            sweep_repeats=$2; shift ;;
         -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
         *) bench_flags+=("$1") ;;
     esac
@@ -113,6 +115,7 @@ run_sweep() {
     if ! wait "$timer"; then
         say "stringbed run failed ($1 points, $2 jobs):"; tail -5 "$work/run-$3.log" >&2; return 1
     fi
+    rm -rf "$out"  # measured: its results are not needed, and repeats would pile them up
     local balance
     balance=$(awk '{ sum += $2; if ($2 > max) max = $2 } END { print (max > 0) ? sum / max : 1 }' "$threads")
     awk -v balance="$balance" '
@@ -141,6 +144,7 @@ run_pair() {
         say "stringbed run failed ($1 points, a pair of 1-job runs):"
         tail -5 "$work/run-$2-a.log" "$work/run-$2-b.log" >&2; return 1
     fi
+    rm -rf "$work/out-$2-a" "$work/out-$2-b"
     a=$(tail -1 "$work/time-$2-a.txt"); b=$(tail -1 "$work/time-$2-b.txt")
     awk -v a="$a" -v b="$b" 'BEGIN { print (a > b) ? a : b }'
 }

@@ -68,9 +68,14 @@ for name in "${names[@]}"; do
     else
         echo "$name: created"
     fi
-    rm -rf "$target.new"
+    # The new folder is made beside the old one, then swapped in by renames: stopped at any
+    # moment, the reference is the old one, the new one, or the old one as NAME.old beside NAME.new.
+    rm -rf "$target.new" "$target.old"
     mkdir -p "$target.new"
     cp "$work/$name"/*.csv "$target.new"/
-    rm -rf "$target"
+    if [[ -d $target ]]; then
+        mv "$target" "$target.old"
+    fi
     mv "$target.new" "$target"
+    rm -rf "$target.old"
 done

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tools/slurm/submit.sh against stand-ins for sbatch and scontrol (no cluster needed): the
-# MaxArraySize check, and a controller that does not answer. Usage: submit_checks.sh SUBMIT STRINGBED CONFIG
+# MaxArraySize check, a controller that does not answer, and a % in the output folder's name. Usage: submit_checks.sh SUBMIT STRINGBED CONFIG
 set -euo pipefail
 
 submit=$(realpath "$1")
@@ -39,4 +39,12 @@ grep -q "warning: 'scontrol show config' failed; TASKS not checked against MaxAr
 [[ $(wc -l <"$SBATCH_LOG") == 2 ]] || fail "expected the array and the merge job, got: $(cat "$SBATCH_LOG")"
 grep -q -- "--array=0-3 " "$SBATCH_LOG" || fail "the array is not 0-3: $(cat "$SBATCH_LOG")"
 grep -q -- "--dependency=afterok:4242" "$SBATCH_LOG" || fail "the merge does not wait for the array"
+# A folder whose name holds a %: --output gets it as %%, not as the start of a pattern.
+: >"$SBATCH_LOG"
+PATH=$work/bin:$PATH bash "$submit" "$config" "100%-done" 4 >stdout 2>stderr || { cat stderr >&2; fail "a % in OUTDIR"; }
+grep -q -- "--output=$work/100%%-done/slurm-logs/run-%A_%a.out " "$SBATCH_LOG" ||
+    fail "the array's log path does not escape the %: $(cat "$SBATCH_LOG")"
+grep -q -- "--output=$work/100%%-done/slurm-logs/merge-%j.out " "$SBATCH_LOG" ||
+    fail "the merge's log path does not escape the %: $(cat "$SBATCH_LOG")"
+[[ -d "100%-done/slurm-logs" ]] || fail "the log folder is not made under its own name"
 echo "ok [slurm.submit_checks]"

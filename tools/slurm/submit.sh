@@ -61,9 +61,11 @@ config=$(realpath "$config")
 mkdir -p "$out/slurm-logs"
 out=$(realpath "$out")
 
+# --output reads % as the start of a pattern: a % of the folder's own name is written %%.
+logs=${out//%/%%}/slurm-logs
 array_spec="0-$((tasks - 1))${limit:+%$limit}"
 array_job=$(sbatch --parsable --array="$array_spec" \
-    --output="$out/slurm-logs/run-%A_%a.out" \
+    --output="$logs/run-%A_%a.out" \
     "${array_options[@]}" "$here/stringbed-array.sbatch" "$config" "$out") \
     || die "sbatch refused the array job (its message is above)"
 array_job=${array_job%%;*}  # --parsable prints "ID" or "ID;CLUSTER"
@@ -71,7 +73,7 @@ array_job=${array_job%%;*}  # --parsable prints "ID" or "ID;CLUSTER"
 
 # A failed task makes the dependency unsatisfiable: cancel the merge instead of leaving it pending.
 merge_job=$(sbatch --parsable --dependency="afterok:$array_job" --kill-on-invalid-dep=yes \
-    --output="$out/slurm-logs/merge-%j.out" \
+    --output="$logs/merge-%j.out" \
     "$here/stringbed-merge.sbatch" "$out") \
     || die "merge job not submitted; array job $array_job is queued: run stringbed merge $out after it"
 merge_job=${merge_job%%;*}

@@ -6,6 +6,7 @@
 
 #include "../config/dotted_path.hpp"
 #include "../config/json_text.hpp"
+#include "../config/schema.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -19,6 +20,22 @@
 #endif
 
 namespace stringbed::sweeps {
+
+std::vector<std::string> result_files(const Manifest& manifest) {
+    std::vector<std::string> names{"field.csv", "curve.csv", "summary.csv"};
+    const auto tables = manifest.config.find("tables");
+    if (tables == manifest.config.end() || !tables->is_array()) return names;
+    const Schema& schema = Schema::stringbed();
+    const nlohmann::json& name_node = schema.root()["properties"]["tables"]["items"]["properties"]["name"];
+    for (const auto& table : *tables) {
+        if (!table.is_object() || !table.contains("name")) continue;
+        nlohmann::json name = table["name"];
+        std::vector<Diagnostic> problems;
+        schema.check(name, name_node, "", problems);
+        if (problems.empty()) names.push_back(name.get<std::string>() + ".csv");
+    }
+    return names;
+}
 
 std::optional<std::string> unmergeable(const Manifest& manifest) {
     if (manifest.merged_shards > 0) return std::nullopt;

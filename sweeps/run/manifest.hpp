@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace stringbed::sweeps {
 
@@ -37,6 +38,12 @@ struct Manifest {
 /// shard's folder", "holds an unsharded run's results"), or nothing: it holds a merge, which a
 /// new merge replaces.
 [[nodiscard]] std::optional<std::string> unmergeable(const Manifest& manifest);
+
+/// The files besides points.csv that the run (or merge) this manifest describes wrote, or may
+/// have: field.csv, curve.csv, summary.csv and a NAME.csv per table of its config. Only table
+/// names the schema lets a config give (a plain file name stem): a manifest edited by hand must
+/// not make a caller remove a file elsewhere.
+[[nodiscard]] std::vector<std::string> result_files(const Manifest& manifest);
 
 /// The manifest as JSON text (two-space indent, trailing newline).
 [[nodiscard]] std::string manifest_text(const Manifest& manifest);

@@ -322,26 +322,7 @@ MergeSummary merge_shards(const fs::path& dir)
         }
         if (const auto refused = unmergeable(existing))
             throw MergeError(dir.string() + ": " + *refused + "; merge the shards in a folder of their own");
-        // What the earlier merge wrote; the tables come after it, from its config.
-        earlier = {"field.csv", "curve.csv", "summary.csv"};
-        if (const auto tables = existing.config.find("tables");
-            tables != existing.config.end() && tables->is_array()) {
-            // Only names the schema lets a config give (a plain file name stem): a manifest edited
-            // by hand must not make the merge remove a file elsewhere.
-            const Schema& schema = Schema::stringbed();
-            const nlohmann::json& name_node = schema.root()["properties"]["tables"]["items"]["properties"]["name"];
-            for (const auto& table : *tables) {
-                if (!table.is_object() || !table.contains("name")) {
-                    continue;
-                }
-                nlohmann::json name = table["name"];
-                std::vector<Diagnostic> problems;
-                schema.check(name, name_node, "", problems);
-                if (problems.empty()) {
-                    earlier.push_back(name.get<std::string>() + ".csv");
-                }
-            }
-        }
+        earlier = result_files(existing);  // what the earlier merge wrote
     }
 
     LoadOptions load;

@@ -108,6 +108,46 @@ void reopen_unfinished(const fs::path& dir)
     }
 }
 
+/// --replace: removes the run in `dir`, finished or stopped before it finished, so that a fresh
+/// one starts there. Only the files a run writes: its manifest first (a removal stopped midway
+/// leaves no folder that looks finished), then points.csv, field.csv, curve.csv, summary.csv and
+/// the tables its manifest names, and the partial files. Anything else in the folder stays (the
+/// run's own checks then judge it). A folder without a run is left alone; one a process is
+/// writing is refused as busy before anything is removed.
+void remove_earlier_run(const fs::path& dir)
+{
+    const fs::path manifest_file = dir / manifest_name;
+    const bool finished = fs::exists(fs::symlink_status(manifest_file));
+    if (!finished && !fs::exists(fs::symlink_status(partial_path(dir, points_name))) &&
+        !fs::exists(fs::symlink_status(dir / points_name))) {
+        return;
+    }
+    std::vector<std::string> names{points_name};
+    if (finished) {
+        try {
+            const std::vector<std::string> files = result_files(read_manifest(manifest_file));
+            names.insert(names.end(), files.begin(), files.end());
+        } catch (const std::runtime_error& error) {
+            throw OutputExists(std::string(error.what()) +
+                               "; --replace removes only the files a manifest names: remove the run by hand or "
+                               "choose a new --out");
+        }
+    } else {
+        names.insert(names.end(), {field_name, curve_name, "summary.csv"});
+    }
+    // A run still writing holds its points partial file: refused here, with nothing removed yet.
+    remove_leftover_partial(dir, points_name);
+    const auto remove = [](const fs::path& file) {
+        std::error_code error;
+        if (!fs::remove(file, error) && error) {
+            throw IoError(file.string() + ": cannot remove the earlier run's file (--replace): " + error.message());
+        }
+    };
+    if (finished) remove(manifest_file);
+    for (const std::string& name : names) remove(dir / name);
+    for (const char* name : {field_name, curve_name}) remove_leftover_partial(dir, name);
+}
+
 /// The folder `dir` names, resolved whatever --out says of it ("x/.", a symbolic link), and the
 /// folder that holds it: as written where --out names the folder itself ("sx/shard-0-of-3" gives
 /// "sx"), else resolved.
@@ -439,14 +479,20 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
             throw OutputExists(options.out_dir.string() + " " + *refused + "; write the shards to a folder of their own");
     }
 
+    if (options.replace) {
+        if (options.resume) throw std::invalid_argument("--replace and --resume: choose one");
+        remove_earlier_run(dir);
+    }
     // What the directory already holds decides whether we may write there.
     const bool finished = fs::exists(dir / manifest_name);
     const bool partial = fs::exists(partial_path(dir, points_name));
     const bool loose = fs::exists(dir / points_name);
     if (!options.resume && (finished || partial || loose)) {
         throw OutputExists(dir.string() +
-                           (finished ? " already holds a finished run; choose a new --out"
-                                     : " holds an interrupted run; continue it with --resume or choose a new --out"));
+                           (finished ? " already holds a finished run; choose a new --out, or run again with "
+                                       "--replace to remove it"
+                                     : " holds an interrupted run; continue it with --resume, remove it with "
+                                       "--replace, or choose a new --out"));
     }
     // A shard's folder is continued as that shard (into --out, where merge looks for it): as a
     // whole run it would keep a shard's rows for the sweep's or finish with a third of them.

@@ -52,6 +52,9 @@ struct RunOptions {
     std::filesystem::path out_dir;  ///< the run's directory; a shard writes into out_dir/shard-K-of-N
     unsigned jobs = 0;              ///< worker threads; 0: all cores
     bool resume = false;            ///< continue an interrupted run in the same directory
+    /// Remove the run in the directory (finished or not: the files it wrote) and start afresh
+    /// (remove_earlier_run). Not with resume.
+    bool replace = false;
     std::optional<Shard> shard;     ///< run only this shard's points
     bool progress = false;          ///< print a progress line on stderr
     /// Polled before each block of points is dispatched (a signal handler sets it). Points in

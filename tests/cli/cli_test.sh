@@ -155,6 +155,15 @@ assert abs(k[300.0] / k[150.0] - 2.0) < 1e-9, k
 for r in rows:
     assert abs(float(r["stiffness_lb_per_in"]) / float(r["stiffness_N_per_mm"]) - 5.710147) < 1e-6
 PY
+    # Run again: refused, saying how to replace it; --replace runs it afresh (the README's first
+    # command can be run again); not with --resume.
+    cp out/points.csv first.csv
+    expect_exit 2 "$stringbed" run --out out
+    expect_in stderr "out already holds a finished run; choose a new --out, or run again with --replace to remove it"
+    expect_exit 0 "$stringbed" run --out out --replace
+    [[ $(cut -d, -f1-25 out/points.csv) == $(cut -d, -f1-25 first.csv) ]] || fail "--replace: other results"
+    expect_exit 2 "$stringbed" run --out out --replace --resume
+    expect_in stderr "--resume excludes --replace"
     ;;
 
 bad_config_writes_nothing)

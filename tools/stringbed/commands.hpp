@@ -32,6 +32,7 @@ struct RunArgs {
     std::string out_dir;  ///< empty: results/runs/<config name>
     unsigned jobs = 0;    ///< 0: the CPUs the process may use
     bool resume = false;
+    bool replace = false;
     bool failed_points_ok = false;  ///< exit 0, not 1, when the sweep is complete with failed points
     std::string shard;    ///< "", "K/N" or "slurm"
     std::vector<std::string> command_line;  ///< for the resume hint after an interruption

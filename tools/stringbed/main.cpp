@@ -117,7 +117,11 @@ int main(int argc, char** argv)
     run_cmd->add_option("--out", run.out_dir, "Output directory (default: results/runs/<config name>)")
         ->check(non_empty_check());
     thread_count_checks(*run_cmd->add_option("--jobs", run.jobs, "Worker threads (default: the CPUs the process may use)"));
-    run_cmd->add_flag("--resume", run.resume, "Continue an interrupted run in --out");
+    CLI::Option* resume = run_cmd->add_flag("--resume", run.resume, "Continue an interrupted run in --out");
+    run_cmd
+        ->add_flag("--replace", run.replace,
+                   "Remove the run in --out (the files it wrote, finished or not) and run afresh")
+        ->excludes(resume);
     run_cmd->add_flag("--failed-points-ok", run.failed_points_ok,
                       "Exit 0, not 1, when the sweep is complete but some points failed (their rows hold the status)");
     run_cmd->add_option("--shard", run.shard, "Run shard K of N (K/N, 0 <= K < N) or the Slurm array task (slurm)");

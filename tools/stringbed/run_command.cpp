@@ -104,6 +104,7 @@ std::string resume_hint(const std::vector<std::string>& command_line, const std:
     bool has_out = false;
     bool has_resume = false;
     for (const std::string& word : command_line) {
+        if (word == "--replace") continue;  // continuing must keep the rows written, not remove them
         has_out = has_out || word == "--out" || word.rfind("--out=", 0) == 0;
         has_resume = has_resume || word == "--resume";
         hint += (hint.empty() ? "" : " ") + shell_word(word);
@@ -154,6 +155,7 @@ int run_command(const RunArgs& args)
                                            : std::filesystem::path(args.out_dir);
     options.jobs = args.jobs;
     options.resume = args.resume;
+    options.replace = args.replace;
     options.progress = ::isatty(STDERR_FILENO) == 1;
     options.stop = &g_stop;
 

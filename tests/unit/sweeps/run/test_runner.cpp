@@ -177,6 +177,65 @@ TEST_CASE("an existing result is refused without --resume")
     CHECK_THROWS_AS(run_sweep(small_config({"scene.friction.mu=0.3"}), options), OutputExists);
 }
 
+TEST_CASE("--replace removes the earlier run's files, finished or not, and runs afresh")
+{
+    // The earlier run: a table, field and curve files, and a file of the user's beside them.
+    const Config earlier = small_config(
+        {R"(tables=[{"name": "by_tension", "value": "stiffness_N_per_mm", "rows": "scene.mains.tension_N"}])"});
+    // The new one writes no field, curve or table of that name.
+    const Config config = small_config({"scene.output.field=false", "scene.output.curve=false"});
+    ScratchDir fresh;
+    run_into(config, fresh.path(), 2);
+
+    const auto replace_into = [&](const fs::path& dir) {
+        RunOptions options;
+        options.out_dir = dir;
+        options.jobs = 2;
+        options.replace = true;
+        return run_sweep(config, options);
+    };
+    for (const bool finished : {true, false}) {
+        CAPTURE(finished);
+        ScratchDir dir;
+        run_into(earlier, dir.path(), 2);
+        REQUIRE(fs::exists(dir / "by_tension.csv"));
+        REQUIRE(fs::exists(dir / "field.csv"));
+        if (!finished) {  // stopped before its manifest, its points put back as a partial file
+            fs::remove(dir / "manifest.json");
+            fs::remove(dir / "by_tension.csv");
+            fs::rename(dir / "points.csv", partial_path(dir.path(), "points.csv"));
+        }
+        std::ofstream(dir / "notes.txt") << "mine\n";
+        const RunSummary summary = replace_into(dir.path());
+        CHECK(summary.resumed_points == 0);
+        for (const char* name : {"points.csv", "summary.csv"}) {
+            CAPTURE(name);
+            CHECK(without_timings(dir / name) == without_timings(fresh / name));
+        }
+        for (const char* name : {"field.csv", "curve.csv", "by_tension.csv"}) CHECK_FALSE(fs::exists(dir / name));
+        CHECK(read_text(dir / "notes.txt") == "mine\n");
+        for (const auto& entry : fs::directory_iterator(dir.path()))
+            CHECK_FALSE(entry.path().filename().string().ends_with(".partial"));
+    }
+
+    // A folder without a run: nothing is removed, and a file under a result's name is refused
+    // as without --replace.
+    ScratchDir other;
+    std::ofstream(other / "summary.csv") << "mine\n";
+    CHECK_THROWS_AS(replace_into(other.path()), OutputExists);
+    CHECK(read_text(other / "summary.csv") == "mine\n");
+
+    // A run a process is writing: refused as busy, nothing removed.
+    ScratchDir busy;
+    run_into(earlier, busy.path(), 2);
+    {
+        PartialFile held = PartialFile::create(busy.path(), "points.csv");
+        CHECK_THROWS_AS(replace_into(busy.path()), OutputBusy);
+    }
+    CHECK(fs::exists(busy / "manifest.json"));
+    CHECK(fs::exists(busy / "by_tension.csv"));
+}
+
 TEST_CASE("an output directory that cannot be created is an IoError and writes nothing")
 {
     const Config config = small_config();

@@ -374,9 +374,9 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
         } else if (std::find(columns.begin(), columns.end(), spec.value) == columns.end()) {
             out.push_back({where + "/value", 0, 0, "\"" + spec.value + "\" is not a column of points.csv" +
                                                        suggestion(spec.value, columns)});
-        } else if (spec.value.ends_with("_ms") && spec.reduce != "count") {
+        } else if (spec.value.ends_with("_ms")) {
             // points.csv is the same bytes on every run but for its timings; a table is all result
-            // (a count of timings is the same on every run).
+            // (even a count of timings: its column would be headed as a timing, which compare skips).
             out.push_back({where + "/value", 0, 0, "column \"" + spec.value +
                                                        "\" is a timing (its name ends in _ms), which differs from run "
                                                        "to run: a table holds results, the same on every run"});

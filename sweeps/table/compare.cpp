@@ -21,6 +21,21 @@
 namespace stringbed::sweeps {
 namespace {
 
+/// Whether `file` (a file name) is one the tool writes with columns of its own: the lists below
+/// hold for those only. A table (NAME.csv) heads its cells with swept values or its value's name
+/// (a mean of slipped is headed "slipped"), so its columns are judged by their cells.
+bool own_file(std::string_view file)
+{
+    return file == "points.csv" || file == "field.csv" || file == "curve.csv" || file == "summary.csv" ||
+           file == "converge.csv";
+}
+
+template <std::size_t N>
+bool listed(const std::array<std::string_view, N>& list, std::string_view name)
+{
+    return std::find(list.begin(), list.end(), name) != list.end();
+}
+
 /// Columns of the files the tool writes that hold counts or indices (points.csv, field.csv,
 /// curve.csv, summary.csv): compared exactly whatever the tolerance.
 constexpr std::array<std::string_view, 14> integer_columns{
@@ -142,18 +157,18 @@ bool within(double difference, double magnitude, double relative, double rtol, d
     return relative <= rtol + (std::isfinite(magnitude) ? atol / magnitude : 0.0);
 }
 
-/// How a column compares: integer when it is a count by name; else, when every non-empty cell
-/// of both files is a number, a number column, unless it is none of the tool's number columns,
-/// has no tolerance of its own (`tolerance_given`) and every cell is a whole number (a table of
-/// counts, a swept count): then integer. Text otherwise.
-Kind kind_of(std::string_view name, const Table& a, std::size_t column_a, const Table& b,
+/// How a column of `file` compares: integer when it is a count of one of the tool's own files;
+/// else, when every non-empty cell of both files is a number, a number column, unless it is none
+/// of the own files' number columns, has no tolerance of its own (`tolerance_given`) and every
+/// cell is a whole number (a table of counts, a swept count): then integer. Text otherwise.
+Kind kind_of(std::string_view file, std::string_view name, const Table& a, std::size_t column_a, const Table& b,
              std::size_t column_b, bool tolerance_given)
 {
-    if (std::find(integer_columns.begin(), integer_columns.end(), name) != integer_columns.end()) {
+    const bool own = own_file(file);
+    if (own && listed(integer_columns, name)) {
         return Kind::integer;
     }
-    const bool measured =
-        tolerance_given || std::find(number_columns.begin(), number_columns.end(), name) != number_columns.end();
+    const bool measured = tolerance_given || (own && listed(number_columns, name));
     bool all_integers = true;
     bool any_cell = false;
     const auto scan = [&](const Table& table, std::size_t column) {
@@ -338,20 +353,23 @@ std::vector<std::string> file_header(const std::filesystem::path& path)
 /// anything is compared, so that no difference is printed first.
 void check_tolerance_columns(const CompareOptions& options, const std::vector<std::filesystem::path>& files)
 {
-    std::set<std::string> columns;
+    std::set<std::string> columns;    // of every file
+    std::set<std::string> loosened;   // those a tolerance can apply to: not a count of an own file
     for (const auto& file : files) {
         const auto header = file_header(file);
         columns.insert(header.begin(), header.end());
+        const bool own = own_file(file.filename().string());
+        for (const auto& name : header)
+            if (!own || !listed(integer_columns, name)) loosened.insert(name);
     }
     for (const auto* given : {&options.column_rtol, &options.column_atol}) {
         for (const auto& [column, _] : *given) {
-            if (std::find(integer_columns.begin(), integer_columns.end(), column) != integer_columns.end()) {
-                throw CompareError(std::string(given == &options.column_rtol ? "--rtol " : "--atol ") + column +
-                                   "=...: " + column + " holds counts or indices, which compare exactly");
-            }
+            const std::string flag = given == &options.column_rtol ? "--rtol " : "--atol ";
             if (columns.count(column) == 0) {
-                throw CompareError(std::string(given == &options.column_rtol ? "--rtol " : "--atol ") + column +
-                                 "=...: no compared file has a column " + column);
+                throw CompareError(flag + column + "=...: no compared file has a column " + column);
+            }
+            if (loosened.count(column) == 0) {
+                throw CompareError(flag + column + "=...: " + column + " holds counts or indices, which compare exactly");
             }
         }
     }
@@ -381,7 +399,7 @@ void compare_tables(const std::string& label, const Table& a, const Table& b,
         }
         const auto j = static_cast<std::size_t>(it - b.header.begin());
         const bool own_tolerance = options.column_rtol.contains(name) || options.column_atol.contains(name);
-        columns.push_back({name, i, j, kind_of(name, a, i, b, j, own_tolerance), options.rtol_of(name),
+        columns.push_back({name, i, j, kind_of(label, name, a, i, b, j, own_tolerance), options.rtol_of(name),
                            options.atol_of(name)});
     }
     for (const auto& name : b.header) {

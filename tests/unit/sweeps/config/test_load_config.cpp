@@ -394,15 +394,16 @@ TEST_CASE("tables: a value must be a numeric column unless the table counts") {
           "column \"scene.solver.method\" holds text, not numbers: reduce \"max\" needs a numeric column (\"count\" counts any)");
 }
 
-TEST_CASE("tables: a timing is no value, unless the table counts") {
-    // Its values differ from run to run, and a table is the same bytes on every run.
+TEST_CASE("tables: a timing is no value") {
+    // Its values differ from run to run, and a table is the same bytes on every run; a count of
+    // it would be a column headed as a timing, which compare leaves out.
     const std::string sweep = R"("sweep": {"grid": [{"path": "scene.mains.tension_N", "values": [180, 200]}]},)";
     const auto problems = problems_of(specimen(sweep + R"("tables": [
       {"name": "a", "value": "wall_ms", "rows": "scene.mains.tension_N"},
       {"name": "b", "value": "wall_ms", "rows": "scene.mains.tension_N", "reduce": "max"},
       {"name": "c", "value": "wall_ms", "rows": "scene.mains.tension_N", "reduce": "count"}],)"));
-    REQUIRE(problems.size() == 2);
-    for (const char* at : {"/tables/0/value", "/tables/1/value"}) {
+    REQUIRE(problems.size() == 3);
+    for (const char* at : {"/tables/0/value", "/tables/1/value", "/tables/2/value"}) {
         CAPTURE(at);
         CHECK(problem_at(problems, at).message ==
               "column \"wall_ms\" is a timing (its name ends in _ms), which differs from run to run: a table holds "

@@ -191,6 +191,39 @@ TEST_CASE("compare: count columns compare exactly at any tolerance, measured one
     CHECK(compare_texts("point,slipped\n0,007\n1,0\n", "point,slipped\n0,7\n1,-0\n").code == compare_equal);
 }
 
+TEST_CASE("compare: the lists of counts and measures hold for the tool's own files, not for tables")
+{
+    // A table heads a mean of slipped "slipped": its cells are means, compared with the tolerance,
+    // and a tolerance may name the column there.
+    const ScratchDir dir;
+    dir.write("a/points.csv", "point,slipped\n0,3\n");
+    dir.write("b/points.csv", "point,slipped\n0,3\n");
+    dir.write("a/by_mu.csv", "scene.friction.mu,slipped\n0.1,1.5\n");
+    dir.write("b/by_mu.csv", "scene.friction.mu,slipped\n0.1,1.50000001\n");
+    CompareOptions loose;
+    loose.set_rtol("slipped=1e-6");
+    auto outcome = run(dir.path() / "a", dir.path() / "b", loose);
+    CHECK_MESSAGE(outcome.code == compare_equal, (outcome.text + outcome.error));
+    outcome = run(dir.path() / "a", dir.path() / "b");
+    CHECK(outcome.code == compare_different);
+    CHECK_MESSAGE(contains(outcome.text, "by_mu.csv: row 1 (scene.friction.mu=0.1): slipped:"), outcome.text);
+    // In points.csv alone, slipped is a count.
+    dir.write("c/points.csv", "point,slipped\n0,3\n");
+    dir.write("d/points.csv", "point,slipped\n0,4\n");
+    outcome = run(dir.path() / "c", dir.path() / "d", loose);
+    CHECK(outcome.code == compare_unreadable);
+    CHECK_MESSAGE(contains(outcome.error, "slipped holds counts or indices"), outcome.error);
+    // A table of whole numbers that a tolerance does not name compares exactly.
+    dir.write("e/by_mu.csv", "scene.friction.mu,stiffness_N_per_mm\n0.1,50\n");
+    dir.write("f/by_mu.csv", "scene.friction.mu,stiffness_N_per_mm\n0.1,51\n");
+    CompareOptions tenth;
+    tenth.set_rtol("0.1");
+    CHECK(run(dir.path() / "e", dir.path() / "f", tenth).code == compare_different);
+    CompareOptions named;
+    named.set_rtol("stiffness_N_per_mm=0.1");
+    CHECK(run(dir.path() / "e", dir.path() / "f", named).code == compare_equal);
+}
+
 TEST_CASE("compare: atol is in the column's unit, whole numbers or not")
 {
     // |7 - 4| = 3 <= atol 3: equal however the numbers are written, near 1e20 too.

@@ -211,6 +211,46 @@ void remove_leftover_partial(const std::filesystem::path& dir, std::string_view 
     ::close(fd);
 }
 
+PartialLocks PartialLocks::take(const std::filesystem::path& dir, const std::vector<std::string>& names)
+{
+    PartialLocks locks;
+    for (const std::string& name : names) {
+        const auto partial = partial_path(dir, name);
+        const int fd = ::open(partial.c_str(), O_WRONLY | O_CLOEXEC | O_NOFOLLOW);
+        if (fd < 0) {
+            if (errno == ELOOP) locks.m_links.push_back(partial);
+            if (errno != ENOENT && errno != ELOOP) fail(partial, "open", errno);
+            continue;
+        }
+        if (const int error = lock_or_busy(fd, partial); error != 0) {  // OutputBusy: the taken ones are released
+            fail(partial, "lock", error);
+        }
+        locks.m_held.emplace_back(fd, partial);
+    }
+    return locks;
+}
+
+PartialLocks::PartialLocks(PartialLocks&& other) noexcept
+    : m_held(std::move(other.m_held)), m_links(std::move(other.m_links))
+{
+    other.m_held.clear();
+}
+
+PartialLocks::~PartialLocks()
+{
+    for (const auto& [fd, path] : m_held) ::close(fd);
+}
+
+void PartialLocks::remove_all()
+{
+    for (const auto& [fd, path] : m_held) {
+        if (::unlink(path.c_str()) != 0 && errno != ENOENT) fail(path, "remove", errno);
+    }
+    for (const auto& path : m_links) {
+        if (::unlink(path.c_str()) != 0 && errno != ENOENT) fail(path, "remove", errno);
+    }
+}
+
 void write_file_aside(const std::filesystem::path& dir, std::string_view name, std::string_view text)
 {
     PartialFile file = write_synced(dir, name, text);

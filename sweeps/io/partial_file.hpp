@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace stringbed::sweeps {
 
@@ -94,6 +96,27 @@ private:
 /// (a merge writes its field and curve partial files before its points one): then throws
 /// OutputBusy. A symbolic link there is removed as the link.
 void remove_leftover_partial(const std::filesystem::path& dir, std::string_view name);
+
+/// The locks of a folder's partial files, taken together before a caller removes a run there,
+/// so that no process starts writing it meanwhile.
+class PartialLocks {
+public:
+    /// Locks each DIR/.NAME.partial of `names` that exists. Throws OutputBusy, holding none, when
+    /// a process holds one. A symbolic link there is none a process writes: it is only noted.
+    [[nodiscard]] static PartialLocks take(const std::filesystem::path& dir, const std::vector<std::string>& names);
+    PartialLocks(PartialLocks&& other) noexcept;
+    PartialLocks& operator=(PartialLocks&&) = delete;
+    PartialLocks(const PartialLocks&) = delete;
+    PartialLocks& operator=(const PartialLocks&) = delete;
+    ~PartialLocks();
+    /// Removes the partial files (the links as links) while holding their locks.
+    void remove_all();
+
+private:
+    PartialLocks() = default;
+    std::vector<std::pair<int, std::filesystem::path>> m_held;  ///< descriptor, path
+    std::vector<std::filesystem::path> m_links;
+};
 
 /// Writes `text` to DIR/NAME through DIR/.NAME.partial (for whole files such as manifest.json).
 void write_file_aside(const std::filesystem::path& dir, std::string_view name, std::string_view text);

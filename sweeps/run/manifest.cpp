@@ -22,6 +22,7 @@
 namespace stringbed::sweeps {
 
 std::vector<std::string> result_files(const Manifest& manifest) {
+    if (manifest.shard) return {"field.csv", "curve.csv"};  // a shard writes no tables
     std::vector<std::string> names{"field.csv", "curve.csv", "summary.csv"};
     const auto tables = manifest.config.find("tables");
     if (tables == manifest.config.end() || !tables->is_array()) return names;

@@ -40,7 +40,7 @@ struct Manifest {
 [[nodiscard]] std::optional<std::string> unmergeable(const Manifest& manifest);
 
 /// The files besides points.csv that the run (or merge) this manifest describes wrote, or may
-/// have: field.csv, curve.csv, summary.csv and a NAME.csv per table of its config. Only table
+/// have: field.csv, curve.csv, and but for a shard's, summary.csv and a NAME.csv per table of its config. Only table
 /// names the schema lets a config give (a plain file name stem): a manifest edited by hand must
 /// not make a caller remove a file elsewhere.
 [[nodiscard]] std::vector<std::string> result_files(const Manifest& manifest);

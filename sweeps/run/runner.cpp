@@ -108,46 +108,6 @@ void reopen_unfinished(const fs::path& dir)
     }
 }
 
-/// --replace: removes the run in `dir`, finished or stopped before it finished, so that a fresh
-/// one starts there. Only the files a run writes: its manifest first (a removal stopped midway
-/// leaves no folder that looks finished), then points.csv, field.csv, curve.csv, summary.csv and
-/// the tables its manifest names, and the partial files. Anything else in the folder stays (the
-/// run's own checks then judge it). A folder without a run is left alone; one a process is
-/// writing is refused as busy before anything is removed.
-void remove_earlier_run(const fs::path& dir)
-{
-    const fs::path manifest_file = dir / manifest_name;
-    const bool finished = fs::exists(fs::symlink_status(manifest_file));
-    if (!finished && !fs::exists(fs::symlink_status(partial_path(dir, points_name))) &&
-        !fs::exists(fs::symlink_status(dir / points_name))) {
-        return;
-    }
-    std::vector<std::string> names{points_name};
-    if (finished) {
-        try {
-            const std::vector<std::string> files = result_files(read_manifest(manifest_file));
-            names.insert(names.end(), files.begin(), files.end());
-        } catch (const std::runtime_error& error) {
-            throw OutputExists(std::string(error.what()) +
-                               "; --replace removes only the files a manifest names: remove the run by hand or "
-                               "choose a new --out");
-        }
-    } else {
-        names.insert(names.end(), {field_name, curve_name, "summary.csv"});
-    }
-    // A run still writing holds its points partial file: refused here, with nothing removed yet.
-    remove_leftover_partial(dir, points_name);
-    const auto remove = [](const fs::path& file) {
-        std::error_code error;
-        if (!fs::remove(file, error) && error) {
-            throw IoError(file.string() + ": cannot remove the earlier run's file (--replace): " + error.message());
-        }
-    };
-    if (finished) remove(manifest_file);
-    for (const std::string& name : names) remove(dir / name);
-    for (const char* name : {field_name, curve_name}) remove_leftover_partial(dir, name);
-}
-
 /// The folder `dir` names, resolved whatever --out says of it ("x/.", a symbolic link), and the
 /// folder that holds it: as written where --out names the folder itself ("sx/shard-0-of-3" gives
 /// "sx"), else resolved.
@@ -179,6 +139,90 @@ std::vector<std::string> result_names(const Config& config, bool shard)
         }
     }
     return names;
+}
+
+/// --replace: removes the run in `dir`, finished or stopped before it finished, so that a fresh
+/// one starts there. Only what a run writes, and only regular files (a link or a folder under one
+/// of those names is refused): the files its manifest names (or, without one, those `config`
+/// writes) and their partial files. The manifest is first renamed to its partial name, so that
+/// the folder no longer looks finished, and removed last: a removal stopped midway is taken up
+/// by the next --replace from it. Everything is checked first, and the partial files are locked
+/// while the files go: a folder a process is writing is refused as busy with nothing removed,
+/// and one that --replace would turn into what a run or a merge refuses (a shard's folder
+/// replaced by a whole run, a merge by a run beside its shard folders, a converge study's
+/// folder) is refused as the run would refuse it. A folder without a run is left alone.
+void remove_earlier_run(const fs::path& dir, const Config& config, const std::optional<Shard>& shard)
+{
+    const auto present = [](const fs::path& file) { return fs::exists(fs::symlink_status(file)); };
+    const fs::path manifest_file = dir / manifest_name;
+    const fs::path taken_up = partial_path(dir, manifest_name);  // a --replace stopped midway
+    const bool finished = present(manifest_file);
+    const bool replacing = !finished && present(taken_up);
+    if (!finished && !replacing && !present(partial_path(dir, points_name)) && !present(dir / points_name)) {
+        return;
+    }
+    if (Shard named; !shard && parse_shard_dir_name(folder_names(dir).itself.filename().string(), named)) {
+        throw OutputExists(dir.string() + " is the folder of shard " + named.spec() + "; replace it with --shard " +
+                           named.spec() + " --out " + folder_names(dir).parent.string() + " --replace");
+    }
+    if (fs::exists(dir / "converge.csv")) {
+        throw OutputExists(dir.string() + " holds a converge study (converge.csv); choose a new --out");
+    }
+    std::vector<std::string> names = result_names(config, shard.has_value());
+    if (finished) {
+        Manifest manifest;
+        try {
+            manifest = read_manifest(manifest_file);
+        } catch (const std::runtime_error& error) {
+            throw OutputExists(std::string(error.what()) +
+                               "; --replace removes only the files a manifest names: remove the run by hand or "
+                               "choose a new --out");
+        }
+        const auto run_of = [](const std::optional<Shard>& s) { return s ? "shard " + s->spec() : "the whole sweep"; };
+        if (manifest.merged_shards > 0 && !shard) {
+            throw OutputExists(dir.string() + " holds a merge of " + std::to_string(manifest.merged_shards) +
+                               " shards: replaced by a run of the whole sweep, it would leave their folders beside "
+                               "it; choose a new --out");
+        }
+        if (manifest.shard != shard) {
+            throw OutputExists(dir.string() + " holds a finished run of " + run_of(manifest.shard) + ", not of " +
+                               run_of(shard) + "; choose a new --out");
+        }
+        names = result_files(manifest);
+    } else if (replacing) {
+        try {
+            names = result_files(read_manifest(taken_up));
+        } catch (const std::runtime_error&) {
+            // A run stopped while it wrote its manifest: what this config writes.
+        }
+    }
+    names.push_back(points_name);
+    for (const std::string& name : names) {
+        const fs::file_status status = fs::symlink_status(dir / name);
+        if (fs::exists(status) && !fs::is_regular_file(status)) {
+            throw OutputExists((dir / name).string() + ": " +
+                               (fs::is_symlink(status) ? "a symbolic link" : "not a file") +
+                               ", which no run writes: --replace removes only a run's files; move it away");
+        }
+    }
+    PartialLocks locks = PartialLocks::take(dir, {points_name, field_name, curve_name});
+    const auto remove = [](const fs::path& file) {
+        std::error_code error;
+        if (!fs::remove(file, error) && error) {
+            throw IoError(file.string() + ": cannot remove the earlier run's file (--replace): " + error.message());
+        }
+    };
+    if (finished) {
+        std::error_code error;
+        fs::rename(manifest_file, taken_up, error);
+        if (error) {
+            throw IoError(manifest_file.string() + ": cannot set aside the earlier run's manifest (--replace): " +
+                          error.message());
+        }
+    }
+    for (const std::string& name : names) remove(dir / name);
+    locks.remove_all();
+    remove(taken_up);
 }
 
 /// Whether one of the shard's first `kept` points asks for a field (or, with `field` false, a
@@ -481,7 +525,7 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
 
     if (options.replace) {
         if (options.resume) throw std::invalid_argument("--replace and --resume: choose one");
-        remove_earlier_run(dir);
+        remove_earlier_run(dir, config, options.shard);
     }
     // What the directory already holds decides whether we may write there.
     const bool finished = fs::exists(dir / manifest_name);

@@ -318,9 +318,10 @@ disk_full_midway)
 
 interrupt_and_resume)
     long_sweep
-    # An output folder with a space and a quote: the printed resume command must still run.
+    # An output folder with a space and a quote: the printed resume command must still run. The
+    # run replaces nothing there; the hint must leave its --replace out (not with --resume).
     cut="cut q'x"
-    "$stringbed" run long.json --out "$cut" --jobs 2 >cut.out 2>cut.err &
+    "$stringbed" run long.json --out "$cut" --replace=true --jobs 2 >cut.out 2>cut.err &
     pid=$!
     for _ in $(seq 200); do  # until some rows are written (at most 10 s)
         [[ -e $cut/.points.csv.partial && $(wc -l <"$cut/.points.csv.partial") -gt 20 ]] && break
@@ -338,6 +339,7 @@ interrupt_and_resume)
     truncate -s -7 "$cut/.points.csv.partial"
     hint=$(sed -n 's/^stringbed: continue with: //p' cut.err)
     [[ -n $hint ]] || { cat cut.err >&2; fail "no 'continue with:' line"; }
+    [[ $hint != *--replace* ]] || fail "the resume hint keeps --replace: $hint"
     eval "$hint" >resume.out 2>&1 || { cat resume.out >&2; fail "the printed resume command failed: $hint"; }
     expect_exit 0 "$stringbed" run long.json --out whole --jobs 2
     same_results "$cut" whole

@@ -104,7 +104,7 @@ std::string resume_hint(const std::vector<std::string>& command_line, const std:
     bool has_out = false;
     bool has_resume = false;
     for (const std::string& word : command_line) {
-        if (word == "--replace") continue;  // continuing must keep the rows written, not remove them
+        if (word == "--replace" || word.starts_with("--replace=")) continue;  // continuing keeps the rows written
         has_out = has_out || word == "--out" || word.rfind("--out=", 0) == 0;
         has_resume = has_resume || word == "--resume";
         hint += (hint.empty() ? "" : " ") + shell_word(word);

@@ -1,6 +1,7 @@
 #include "run_fixture.hpp"
 #include "sweeps/config/expand.hpp"
 #include "sweeps/io/partial_file.hpp"
+#include "sweeps/run/merge.hpp"
 #include "sweeps/run/runner.hpp"
 #include "sweeps/table/aggregate.hpp"
 
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 
@@ -225,15 +227,71 @@ TEST_CASE("--replace removes the earlier run's files, finished or not, and runs 
     CHECK_THROWS_AS(replace_into(other.path()), OutputExists);
     CHECK(read_text(other / "summary.csv") == "mine\n");
 
-    // A run a process is writing: refused as busy, nothing removed.
-    ScratchDir busy;
-    run_into(earlier, busy.path(), 2);
-    {
-        PartialFile held = PartialFile::create(busy.path(), "points.csv");
-        CHECK_THROWS_AS(replace_into(busy.path()), OutputBusy);
+    // Refused with nothing removed: a folder a process is writing (a run holds its points
+    // partial file, a merge its field one first), a link or a folder under a result's name, a
+    // converge study's folder.
+    const auto refused_whole = [&](const std::string& why, auto&& prepare, auto&& check_error) {
+        CAPTURE(why);
+        ScratchDir dir;
+        run_into(earlier, dir.path(), 2);
+        const auto extra = prepare(dir.path());
+        const std::string points = read_text(dir / "points.csv");
+        check_error([&] { replace_into(dir.path()); });
+        CHECK(fs::exists(dir / "manifest.json"));
+        CHECK(fs::exists(fs::symlink_status(dir / "by_tension.csv")));
+        CHECK(fs::exists(dir / "field.csv"));
+        CHECK(read_text(dir / "points.csv") == points);
+        return extra;
+    };
+    for (const char* held : {"points.csv", "field.csv"}) {
+        refused_whole(
+            std::string("busy: ") + held,
+            [&](const fs::path& dir) { return std::make_shared<PartialFile>(PartialFile::create(dir, held)); },
+            [](auto&& replace) { CHECK_THROWS_AS(replace(), OutputBusy); });
     }
-    CHECK(fs::exists(busy / "manifest.json"));
-    CHECK(fs::exists(busy / "by_tension.csv"));
+    refused_whole(
+        "a link under a table's name",
+        [](const fs::path& dir) {
+            fs::rename(dir / "by_tension.csv", dir / "elsewhere.csv");
+            fs::create_symlink("elsewhere.csv", dir / "by_tension.csv");
+            return 0;
+        },
+        [](auto&& replace) {
+            CHECK_THROWS_WITH_AS(replace(), doctest::Contains("by_tension.csv: a symbolic link, which no run writes"),
+                                 OutputExists);
+        });
+    refused_whole(
+        "a converge study",
+        [](const fs::path& dir) {
+            std::ofstream(dir / "converge.csv") << "method\n";
+            return 0;
+        },
+        [](auto&& replace) { CHECK_THROWS_WITH_AS(replace(), doctest::Contains("converge study"), OutputExists); });
+
+    // A shard's folder replaced without --shard, or a merge by a whole run beside its shard
+    // folders: refused, as a run or a merge would refuse what it left.
+    ScratchDir sharded;
+    run_shard(earlier, sharded.path(), 0, 2);
+    run_shard(earlier, sharded.path(), 1, 2);
+    const std::string shard_points = read_text(sharded / "shard-1-of-2" / "points.csv");
+    CHECK_THROWS_WITH_AS(replace_into(sharded / "shard-1-of-2"),
+                         doctest::Contains("is the folder of shard 1/2; replace it with --shard 1/2 --out"),
+                         OutputExists);
+    CHECK(read_text(sharded / "shard-1-of-2" / "points.csv") == shard_points);
+    (void)merge_shards(sharded.path());
+    CHECK_THROWS_WITH_AS(replace_into(sharded.path()), doctest::Contains("holds a merge of 2 shards"), OutputExists);
+    CHECK(fs::exists(sharded / "manifest.json"));
+
+    // A --replace stopped midway (its manifest set aside as the partial one, some files gone) is
+    // taken up by the next: the earlier run's table goes too, though this config has none.
+    ScratchDir stopped;
+    run_into(earlier, stopped.path(), 2);
+    fs::rename(stopped / "manifest.json", partial_path(stopped.path(), "manifest.json"));
+    fs::remove(stopped / "field.csv");
+    replace_into(stopped.path());
+    CHECK(without_timings(stopped / "points.csv") == without_timings(fresh / "points.csv"));
+    CHECK_FALSE(fs::exists(stopped / "by_tension.csv"));
+    CHECK_FALSE(fs::exists(partial_path(stopped.path(), "manifest.json")));
 }
 
 TEST_CASE("an output directory that cannot be created is an IoError and writes nothing")

@@ -45,6 +45,10 @@ for name in "${names[@]}"; do
         config=$root/configs/reference/$name.json
     fi
     target=$root/results/reference/$name
+    if [[ ! -d $target && -d $target.old ]]; then  # an earlier run stopped between its two renames
+        mv "$target.old" "$target"
+    fi
+    rm -rf "$target.new" "$target.old"  # what an earlier run stopped before it had swapped in
     if [[ ! -f $config ]]; then
         echo "regenerate-references: no config $config" >&2
         exit 2
@@ -69,7 +73,8 @@ for name in "${names[@]}"; do
         echo "$name: created"
     fi
     # The new folder is made beside the old one, then swapped in by renames: stopped at any
-    # moment, the reference is the old one, the new one, or the old one as NAME.old beside NAME.new.
+    # moment, the reference is the old one, the new one, or the old one as NAME.old beside NAME.new
+    # (put back as NAME at the start of the next run, before anything else).
     rm -rf "$target.new" "$target.old"
     mkdir -p "$target.new"
     cp "$work/$name"/*.csv "$target.new"/

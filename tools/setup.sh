@@ -29,7 +29,19 @@ if [ "$(id -u)" -ne 0 ]; then
   as_root=(sudo "${as_root[@]}")
 fi
 # Wait for a package manager already at work (a fresh machine's automatic upgrades) rather than
-# fail on its lock.
+# fail on its lock: install waits on dpkg's lock itself; update, whose lists lock that option
+# does not cover, is tried again while the lock is what stops it (up to 10 minutes).
 apt=(apt-get -o DPkg::Lock::Timeout=600)
-"${as_root[@]}" "${apt[@]}" update -qq
+for attempt in $(seq 60); do
+  if "${as_root[@]}" "${apt[@]}" update -qq 2>"${TMPDIR:-/tmp}/stringbed-setup.$$"; then
+    rm -f "${TMPDIR:-/tmp}/stringbed-setup.$$"
+    break
+  fi
+  if ! grep -q "Could not get lock" "${TMPDIR:-/tmp}/stringbed-setup.$$" || [ "$attempt" -eq 60 ]; then
+    cat "${TMPDIR:-/tmp}/stringbed-setup.$$" >&2
+    rm -f "${TMPDIR:-/tmp}/stringbed-setup.$$"
+    exit 1
+  fi
+  sleep 10
+done
 "${as_root[@]}" "${apt[@]}" install -y -qq --no-install-recommends "${missing[@]}" >&2

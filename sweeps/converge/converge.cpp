@@ -192,7 +192,7 @@ void check_converge_output(const std::filesystem::path& dir) {
         if (run.empty() && std::filesystem::exists(std::filesystem::symlink_status(dir / name, error))) run = name;
     if (run.empty() && std::filesystem::is_directory(dir, error)) {
         for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
-            if (entry.path().filename().string().starts_with("shard-")) {
+            if (entry.path().filename().string().starts_with("shard-") && entry.is_directory(error)) {
                 run = entry.path().filename().string();
                 break;
             }

@@ -362,7 +362,7 @@ std::vector<TableSpec> read_tables(const json& document, const SweepSpec& sweep,
         for (const std::string_view own : run_file_stems)
             if (folded == own)
                 out.push_back({where + "/name", 0, 0, "\"" + spec.name + "\" is taken by the file " + std::string(own) +
-                                                          ".csv that a run writes itself"});
+                                                          ".csv that stringbed writes itself"});
         // A key the schema refused already (an empty value, an unknown reduce) is reported once.
         const auto refused = [&out](const std::string& pointer) {
             return std::any_of(out.begin(), out.end(), [&](const Diagnostic& d) { return d.pointer == pointer; });

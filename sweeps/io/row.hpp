@@ -84,8 +84,9 @@ enum class MissingRows { none, field, curve };
     return MissingRows::none;
 }
 
-/// The stems of the CSV files a run writes itself (STEM.csv), which no table may take.
-inline constexpr std::array<std::string_view, 4> run_file_stems{"points", "summary", "field", "curve"};
+/// The stems of the CSV files the tool writes itself (STEM.csv), which no table may take: a
+/// run's, and converge's study (whose folder a run refuses).
+inline constexpr std::array<std::string_view, 5> run_file_stems{"points", "summary", "field", "curve", "converge"};
 
 /// A file name stem as a file system that ignores case sees it ("Points" and "points" name one
 /// file on macOS and Windows), for comparing table names with each other and with run_file_stems.

@@ -301,7 +301,7 @@ void check_names(const std::vector<TableSpec>& tables)
         }
         const std::string folded = folded_stem(table.name);
         if (std::find(run_file_stems.begin(), run_file_stems.end(), folded) != run_file_stems.end()) {
-            throw std::runtime_error(where + "name is taken by the file " + folded + ".csv a run writes itself");
+            throw std::runtime_error(where + "name is taken by the file " + folded + ".csv stringbed writes itself");
         }
         if (std::find(seen.begin(), seen.end(), folded) != seen.end()) {
             throw std::runtime_error(where + "name is used by two tables");

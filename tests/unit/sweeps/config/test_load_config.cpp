@@ -360,11 +360,14 @@ TEST_CASE("tables: rows and columns must be swept, names unique") {
     const auto folded = problems_of(specimen(sweep + R"("tables": [
       {"name": "k", "value": "stiffness_N_per_mm", "rows": "scene.load.angle_deg"},
       {"name": "K", "value": "stiffness_N_per_mm", "rows": "scene.load.angle_deg"},
-      {"name": "Points", "value": "stiffness_N_per_mm", "rows": "scene.load.angle_deg"}],)"));
+      {"name": "Points", "value": "stiffness_N_per_mm", "rows": "scene.load.angle_deg"},
+      {"name": "converge", "value": "stiffness_N_per_mm", "rows": "scene.load.angle_deg"}],)"));
     CHECK(problem_at(folded, "/tables/1/name").message ==
           "table \"K\" is also declared at /tables/0 as \"k\" (one file where case is ignored)");
     CHECK(problem_at(folded, "/tables/2/name").message ==
-          "\"Points\" is taken by the file points.csv that a run writes itself");
+          "\"Points\" is taken by the file points.csv that stringbed writes itself");
+    CHECK(problem_at(folded, "/tables/3/name").message ==
+          "\"converge\" is taken by the file converge.csv that stringbed writes itself");
     // A value or reduce the schema refused is one problem, not also the table check's.
     const auto refused = problems_of(specimen(sweep + R"("tables": [
       {"name": "e", "value": "", "rows": "scene.load.angle_deg"},

@@ -151,20 +151,28 @@ IntegerGap integer_gap(const std::string& a, const std::string& b)
 /// 7 against 4 at atol 3 is equal), else divided by the magnitude (1e308 against -1e308).
 bool within(double difference, double magnitude, double relative, double rtol, double atol)
 {
+    if (std::isfinite(difference) && difference <= atol) {
+        return true;  // whatever the magnitude (10^400 against 10^400 + 1 at atol 1)
+    }
     if (std::isfinite(difference) && std::isfinite(magnitude)) {
         return difference <= atol + rtol * magnitude;
+    }
+    // Two whole numbers beyond the largest double whose ratio reads 0 (below the least double)
+    // still differ: within any rtol but 0.
+    if (relative == 0.0) {
+        return rtol > 0.0;
     }
     return relative <= rtol + (std::isfinite(magnitude) ? atol / magnitude : 0.0);
 }
 
-/// How a column of `file` compares: integer when it is a count of one of the tool's own files;
+/// How a column compares (`own`: of one of the tool's own files, own_file): integer when it is a
+/// count of such a file;
 /// else, when every non-empty cell of both files is a number, a number column, unless it is none
 /// of the own files' number columns, has no tolerance of its own (`tolerance_given`) and every
 /// cell is a whole number (a table of counts, a swept count): then integer. Text otherwise.
-Kind kind_of(std::string_view file, std::string_view name, const Table& a, std::size_t column_a, const Table& b,
+Kind kind_of(bool own, std::string_view name, const Table& a, std::size_t column_a, const Table& b,
              std::size_t column_b, bool tolerance_given)
 {
-    const bool own = own_file(file);
     if (own && listed(integer_columns, name)) {
         return Kind::integer;
     }
@@ -351,14 +359,20 @@ std::vector<std::string> file_header(const std::filesystem::path& path)
 
 /// Refuses a tolerance for a column that none of `files` has: a typo, not a looser check. Before
 /// anything is compared, so that no difference is printed first.
-void check_tolerance_columns(const CompareOptions& options, const std::vector<std::filesystem::path>& files)
+/// Each file to compare, and whether it counts as one of the tool's own (own_file): in a pair of
+/// single files, only when both have that name, so that A against B judges as B against A.
+struct Compared {
+    std::filesystem::path path;
+    bool own;
+};
+
+void check_tolerance_columns(const CompareOptions& options, const std::vector<Compared>& files)
 {
     std::set<std::string> columns;    // of every file
     std::set<std::string> loosened;   // those a tolerance can apply to: not a count of an own file
-    for (const auto& file : files) {
+    for (const auto& [file, own] : files) {
         const auto header = file_header(file);
         columns.insert(header.begin(), header.end());
-        const bool own = own_file(file.filename().string());
         for (const auto& name : header)
             if (!own || !listed(integer_columns, name)) loosened.insert(name);
     }
@@ -375,7 +389,7 @@ void check_tolerance_columns(const CompareOptions& options, const std::vector<st
     }
 }
 
-void compare_tables(const std::string& label, const Table& a, const Table& b,
+void compare_tables(const std::string& label, bool own, const Table& a, const Table& b,
                     const CompareOptions& options, Report& report)
 {
     struct Column {
@@ -399,7 +413,7 @@ void compare_tables(const std::string& label, const Table& a, const Table& b,
         }
         const auto j = static_cast<std::size_t>(it - b.header.begin());
         const bool own_tolerance = options.column_rtol.contains(name) || options.column_atol.contains(name);
-        columns.push_back({name, i, j, kind_of(label, name, a, i, b, j, own_tolerance), options.rtol_of(name),
+        columns.push_back({name, i, j, kind_of(own, name, a, i, b, j, own_tolerance), options.rtol_of(name),
                            options.atol_of(name)});
     }
     for (const auto& name : b.header) {
@@ -565,9 +579,9 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
             std::vector<std::string> names;
             std::set_union(names_a.begin(), names_a.end(), names_b.begin(), names_b.end(),
                            std::back_inserter(names));
-            std::vector<std::filesystem::path> all;
-            for (const auto& name : names_a) all.push_back(a / name);
-            for (const auto& name : names_b) all.push_back(b / name);
+            std::vector<Compared> all;
+            for (const auto& name : names_a) all.push_back({a / name, own_file(name)});
+            for (const auto& name : names_b) all.push_back({b / name, own_file(name)});
             check_tolerance_columns(options, all);
             for (const auto& name : names) {
                 const bool in_a = std::binary_search(names_a.begin(), names_a.end(), name);
@@ -579,7 +593,7 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
                     ++files;
                     const Table table_a = read_table(a / name);  // A's error first when both are bad
                     const Table table_b = read_table(b / name);
-                    compare_tables(name, table_a, table_b, options, report);
+                    compare_tables(name, own_file(name), table_a, table_b, options, report);
                 }
                 if (report.count() != before) {
                     differing_files.insert(name);
@@ -587,10 +601,11 @@ int compare_results(const std::filesystem::path& a, const std::filesystem::path&
             }
         } else {
             files = 1;
-            check_tolerance_columns(options, {a, b});
+            const bool own = a.filename() == b.filename() && own_file(a.filename().string());
+            check_tolerance_columns(options, {{a, own}, {b, own}});
             const Table table_a = read_table(a);
             const Table table_b = read_table(b);
-            compare_tables(a.filename().string(), table_a, table_b, options, report);
+            compare_tables(a.filename().string(), own, table_a, table_b, options, report);
         }
     } catch (const CompareError&) {
         throw;

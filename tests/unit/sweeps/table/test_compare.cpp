@@ -224,6 +224,25 @@ TEST_CASE("compare: the lists of counts and measures hold for the tool's own fil
     CHECK(run(dir.path() / "e", dir.path() / "f", named).code == compare_equal);
 }
 
+TEST_CASE("compare: two single files are judged the same way round either way")
+{
+    // points.csv against a copy under another name: neither counts as the tool's own file.
+    const ScratchDir dir;
+    const auto a = dir.write("a/points.csv", "point,stiffness_N_per_mm\n0,50\n");
+    const auto b = dir.write("b/ref-points.csv", "point,stiffness_N_per_mm\n0,51\n");
+    CompareOptions tenth;
+    tenth.set_rtol("0.1");
+    CHECK(run(a, b, tenth).code == run(b, a, tenth).code);
+    CompareOptions point;
+    point.set_atol("point=5");
+    CHECK(run(a, b, point).code == run(b, a, point).code);
+    // Both under the tool's name: its lists hold.
+    const auto c = dir.write("c/points.csv", "point,stiffness_N_per_mm\n0,51\n");
+    CHECK(run(a, c, tenth).code == compare_equal);
+    CHECK(run(c, a, tenth).code == compare_equal);
+    CHECK(run(a, c, point).code == compare_unreadable);
+}
+
 TEST_CASE("compare: atol is in the column's unit, whole numbers or not")
 {
     // |7 - 4| = 3 <= atol 3: equal however the numbers are written, near 1e20 too.
@@ -240,6 +259,18 @@ TEST_CASE("compare: atol is in the column's unit, whole numbers or not")
     CHECK(compare_texts(file("100000000000000000007"), file("100000000000000000000"), seven).code == compare_equal);
     CHECK(compare_texts(file("100000000000000000008"), file("100000000000000000000"), seven).code ==
           compare_different);
+    // Beyond the largest double, where the ratio of 1 to 10^399 reads 0: still 1 apart.
+    const std::string huge = "1" + std::string(399, '0');
+    const std::string next = "1" + std::string(398, '0') + "1";
+    CompareOptions none;
+    none.set_rtol("0");
+    none.set_atol("0");
+    CHECK(compare_texts(file(huge), file(next), none).code == compare_different);
+    CompareOptions one;
+    one.set_rtol("0");
+    one.set_atol("1");
+    CHECK(compare_texts(file(huge), file(next), one).code == compare_equal);
+    CHECK(compare_texts(file(huge), file(next)).code == compare_equal);  // within rtol 1e-9
 }
 
 TEST_CASE("compare: text compares exactly")

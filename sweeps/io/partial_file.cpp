@@ -230,15 +230,28 @@ PartialLocks PartialLocks::take(const std::filesystem::path& dir, const std::vec
     return locks;
 }
 
+void PartialLocks::lock_file(const std::filesystem::path& file)
+{
+    const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+    if (fd < 0) {
+        if (errno != ENOENT) fail(file, "open", errno);
+        return;
+    }
+    if (const int error = lock_or_busy(fd, file); error != 0) fail(file, "lock", error);
+    m_files.push_back(fd);
+}
+
 PartialLocks::PartialLocks(PartialLocks&& other) noexcept
-    : m_held(std::move(other.m_held)), m_links(std::move(other.m_links))
+    : m_held(std::move(other.m_held)), m_links(std::move(other.m_links)), m_files(std::move(other.m_files))
 {
     other.m_held.clear();
+    other.m_files.clear();
 }
 
 PartialLocks::~PartialLocks()
 {
     for (const auto& [fd, path] : m_held) ::close(fd);
+    for (const int fd : m_files) ::close(fd);
 }
 
 void PartialLocks::remove_all()

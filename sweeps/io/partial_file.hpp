@@ -109,6 +109,9 @@ public:
     PartialLocks(const PartialLocks&) = delete;
     PartialLocks& operator=(const PartialLocks&) = delete;
     ~PartialLocks();
+    /// Also locks `file` itself (a run's manifest, which a --replace removes last), so that a
+    /// second caller is refused as busy while the first removes the run. Nothing when absent.
+    void lock_file(const std::filesystem::path& file);
     /// Removes the partial files (the links as links) while holding their locks.
     void remove_all();
 
@@ -116,6 +119,7 @@ private:
     PartialLocks() = default;
     std::vector<std::pair<int, std::filesystem::path>> m_held;  ///< descriptor, path
     std::vector<std::filesystem::path> m_links;
+    std::vector<int> m_files;  ///< descriptors of lock_file's files
 };
 
 /// Writes `text` to DIR/NAME through DIR/.NAME.partial (for whole files such as manifest.json).

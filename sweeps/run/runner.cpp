@@ -146,11 +146,13 @@ std::vector<std::string> result_names(const Config& config, bool shard)
 /// of those names is refused): the files its manifest names (or, without one, those `config`
 /// writes) and their partial files. The manifest is first renamed to its partial name, so that
 /// the folder no longer looks finished, and removed last: a removal stopped midway is taken up
-/// by the next --replace from it. Everything is checked first, and the partial files are locked
-/// while the files go: a folder a process is writing is refused as busy with nothing removed,
-/// and one that --replace would turn into what a run or a merge refuses (a shard's folder
-/// replaced by a whole run, a merge by a run beside its shard folders, a converge study's
-/// folder) is refused as the run would refuse it. A folder without a run is left alone.
+/// by the next --replace from it. Everything is checked first, and the partial files and the
+/// manifest are locked while the files go: a folder a process is writing (or another --replace
+/// is clearing) is refused as busy with nothing removed. So is one that --replace would turn
+/// into what a run or a merge refuses: a shard's folder replaced by a whole run, a whole run
+/// beside shard folders (a merge's, finished or not), a converge study's folder, or a file
+/// under a name this config writes that the earlier run did not. A folder without a run is
+/// left alone.
 void remove_earlier_run(const fs::path& dir, const Config& config, const std::optional<Shard>& shard)
 {
     const auto present = [](const fs::path& file) { return fs::exists(fs::symlink_status(file)); };
@@ -165,10 +167,33 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
         throw OutputExists(dir.string() + " is the folder of shard " + named.spec() + "; replace it with --shard " +
                            named.spec() + " --out " + folder_names(dir).parent.string() + " --replace");
     }
+    if (!shard) {
+        for (const auto& entry : fs::directory_iterator(dir)) {
+            if (Shard named; entry.is_directory() && parse_shard_dir_name(entry.path().filename().string(), named)) {
+                throw OutputExists(dir.string() + " holds the folders of a sharded run (" +
+                                   entry.path().filename().string() +
+                                   "): replaced by a run of the whole sweep, they would be left beside it; choose a "
+                                   "new --out");
+            }
+        }
+    }
     if (fs::exists(dir / "converge.csv")) {
         throw OutputExists(dir.string() + " holds a converge study (converge.csv); choose a new --out");
     }
-    std::vector<std::string> names = result_names(config, shard.has_value());
+    // Every name removed below must be a regular file or absent; the manifest is locked before it
+    // is read, so that a second --replace waits for none of this one's work.
+    for (const fs::path& file : {manifest_file, taken_up}) {
+        const fs::file_status status = fs::symlink_status(file);
+        if (fs::exists(status) && !fs::is_regular_file(status)) {
+            throw OutputExists(file.string() + ": " + (fs::is_symlink(status) ? "a symbolic link" : "not a file") +
+                               ", which no run writes: --replace removes only a run's files; move it away");
+        }
+    }
+    PartialLocks locks = PartialLocks::take(dir, {points_name, field_name, curve_name});
+    locks.lock_file(finished ? manifest_file : taken_up);
+
+    const std::vector<std::string> writes = result_names(config, shard.has_value());
+    std::vector<std::string> names = writes;
     if (finished) {
         Manifest manifest;
         try {
@@ -179,11 +204,6 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
                                "choose a new --out");
         }
         const auto run_of = [](const std::optional<Shard>& s) { return s ? "shard " + s->spec() : "the whole sweep"; };
-        if (manifest.merged_shards > 0 && !shard) {
-            throw OutputExists(dir.string() + " holds a merge of " + std::to_string(manifest.merged_shards) +
-                               " shards: replaced by a run of the whole sweep, it would leave their folders beside "
-                               "it; choose a new --out");
-        }
         if (manifest.shard != shard) {
             throw OutputExists(dir.string() + " holds a finished run of " + run_of(manifest.shard) + ", not of " +
                                run_of(shard) + "; choose a new --out");
@@ -196,6 +216,14 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
             // A run stopped while it wrote its manifest: what this config writes.
         }
     }
+    // A file under a name this run writes but the earlier one did not is someone else's.
+    for (const std::string& name : writes) {
+        if (std::find(names.begin(), names.end(), name) == names.end() && present(dir / name)) {
+            throw OutputExists((dir / name).string() +
+                               ": the run writes a file of this name, but the earlier run did not; move the file "
+                               "away or choose a new --out");
+        }
+    }
     names.push_back(points_name);
     for (const std::string& name : names) {
         const fs::file_status status = fs::symlink_status(dir / name);
@@ -205,7 +233,6 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
                                ", which no run writes: --replace removes only a run's files; move it away");
         }
     }
-    PartialLocks locks = PartialLocks::take(dir, {points_name, field_name, curve_name});
     const auto remove = [](const fs::path& file) {
         std::error_code error;
         if (!fs::remove(file, error) && error) {
@@ -214,7 +241,7 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
     };
     if (finished) {
         std::error_code error;
-        fs::rename(manifest_file, taken_up, error);
+        fs::rename(manifest_file, taken_up, error);  // the locked file, now under its partial name
         if (error) {
             throw IoError(manifest_file.string() + ": cannot set aside the earlier run's manifest (--replace): " +
                           error.message());

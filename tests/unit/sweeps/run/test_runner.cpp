@@ -189,13 +189,14 @@ TEST_CASE("--replace removes the earlier run's files, finished or not, and runs 
     ScratchDir fresh;
     run_into(config, fresh.path(), 2);
 
-    const auto replace_into = [&](const fs::path& dir) {
+    const auto replace_into_config = [&](const Config& with, const fs::path& dir) {
         RunOptions options;
         options.out_dir = dir;
         options.jobs = 2;
         options.replace = true;
-        return run_sweep(config, options);
+        return run_sweep(with, options);
     };
+    const auto replace_into = [&](const fs::path& dir) { return replace_into_config(config, dir); };
     for (const bool finished : {true, false}) {
         CAPTURE(finished);
         ScratchDir dir;
@@ -261,12 +262,42 @@ TEST_CASE("--replace removes the earlier run's files, finished or not, and runs 
                                  OutputExists);
         });
     refused_whole(
+        "another --replace clearing it (the manifest locked)",
+        [](const fs::path& dir) {
+            auto locks = std::make_shared<PartialLocks>(PartialLocks::take(dir, {}));
+            locks->lock_file(dir / "manifest.json");
+            return locks;
+        },
+        [](auto&& replace) { CHECK_THROWS_AS(replace(), OutputBusy); });
+    refused_whole(
+        "a folder under the set-aside manifest's name",
+        [](const fs::path& dir) {
+            fs::create_directories(partial_path(dir, "manifest.json") / "x");
+            return 0;
+        },
+        [](auto&& replace) {
+            CHECK_THROWS_WITH_AS(replace(), doctest::Contains(".manifest.json.partial: not a file"), OutputExists);
+        });
+    refused_whole(
         "a converge study",
         [](const fs::path& dir) {
             std::ofstream(dir / "converge.csv") << "method\n";
             return 0;
         },
         [](auto&& replace) { CHECK_THROWS_WITH_AS(replace(), doctest::Contains("converge study"), OutputExists); });
+
+    // A file under a table name this config declares but the earlier run did not: someone
+    // else's, refused with nothing removed.
+    {
+        ScratchDir dir;
+        run_into(config, dir.path(), 2);
+        std::ofstream(dir / "by_tension.csv") << "mine\n";
+        CHECK_THROWS_WITH_AS(replace_into_config(earlier, dir.path()),
+                             doctest::Contains("by_tension.csv: the run writes a file of this name, but the earlier run did not"),
+                             OutputExists);
+        CHECK(fs::exists(dir / "manifest.json"));
+        CHECK(read_text(dir / "by_tension.csv") == "mine\n");
+    }
 
     // A shard's folder replaced without --shard, or a merge by a whole run beside its shard
     // folders: refused, as a run or a merge would refuse what it left.
@@ -279,8 +310,14 @@ TEST_CASE("--replace removes the earlier run's files, finished or not, and runs 
                          OutputExists);
     CHECK(read_text(sharded / "shard-1-of-2" / "points.csv") == shard_points);
     (void)merge_shards(sharded.path());
-    CHECK_THROWS_WITH_AS(replace_into(sharded.path()), doctest::Contains("holds a merge of 2 shards"), OutputExists);
+    CHECK_THROWS_WITH_AS(replace_into(sharded.path()),
+                         doctest::Contains("holds the folders of a sharded run (shard-"), OutputExists);
     CHECK(fs::exists(sharded / "manifest.json"));
+    // ... a merge stopped before its manifest too.
+    fs::rename(sharded / "manifest.json", partial_path(sharded.path(), "manifest.json"));
+    CHECK_THROWS_WITH_AS(replace_into(sharded.path()),
+                         doctest::Contains("holds the folders of a sharded run (shard-"), OutputExists);
+    CHECK(fs::exists(sharded / "points.csv"));
 
     // A --replace stopped midway (its manifest set aside as the partial one, some files gone) is
     // taken up by the next: the earlier run's table goes too, though this config has none.

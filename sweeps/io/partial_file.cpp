@@ -230,15 +230,16 @@ PartialLocks PartialLocks::take(const std::filesystem::path& dir, const std::vec
     return locks;
 }
 
-void PartialLocks::lock_file(const std::filesystem::path& file)
+bool PartialLocks::lock_file(const std::filesystem::path& file)
 {
     const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
     if (fd < 0) {
         if (errno != ENOENT) fail(file, "open", errno);
-        return;
+        return false;
     }
     if (const int error = lock_or_busy(fd, file); error != 0) fail(file, "lock", error);
     m_files.push_back(fd);
+    return true;
 }
 
 PartialLocks::PartialLocks(PartialLocks&& other) noexcept

@@ -110,8 +110,8 @@ public:
     PartialLocks& operator=(const PartialLocks&) = delete;
     ~PartialLocks();
     /// Also locks `file` itself (a run's manifest, which a --replace removes last), so that a
-    /// second caller is refused as busy while the first removes the run. Nothing when absent.
-    void lock_file(const std::filesystem::path& file);
+    /// second caller is refused as busy while the first removes the run. False when it is gone.
+    [[nodiscard]] bool lock_file(const std::filesystem::path& file);
     /// Removes the partial files (the links as links) while holding their locks.
     void remove_all();
 

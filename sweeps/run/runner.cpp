@@ -190,7 +190,10 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
         }
     }
     PartialLocks locks = PartialLocks::take(dir, {points_name, field_name, curve_name});
-    locks.lock_file(finished ? manifest_file : taken_up);
+    if ((finished || replacing) && !locks.lock_file(finished ? manifest_file : taken_up)) {
+        // Gone since it was seen: another --replace has set it aside or removed it.
+        throw OutputBusy(dir.string() + ": another stringbed process is clearing this directory");
+    }
 
     const std::vector<std::string> writes = result_names(config, shard.has_value());
     std::vector<std::string> names = writes;
@@ -559,6 +562,8 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     const bool partial = fs::exists(partial_path(dir, points_name));
     const bool loose = fs::exists(dir / points_name);
     if (!options.resume && (finished || partial || loose)) {
+        // A partial file a process holds is a run being written, not an interrupted one: busy.
+        if (partial) (void)PartialLocks::take(dir, {points_name});
         throw OutputExists(dir.string() +
                            (finished ? " already holds a finished run; choose a new --out, or run again with "
                                        "--replace to remove it"

@@ -168,6 +168,11 @@ TEST_CASE("an existing result is refused without --resume")
     } catch (const OutputExists& error) {
         CHECK(std::string(error.what()).find("--resume") != std::string::npos);
     }
+    // ... but one that a process holds is a run being written, not an interrupted one: busy.
+    {
+        PartialFile held = PartialFile::reopen(partial.path(), "points.csv", 6);
+        CHECK_THROWS_AS(run_into(config, partial.path(), 2), OutputBusy);
+    }
 
     // Resuming a finished run of the same config does nothing; of another config, refuses.
     RunOptions options;
@@ -265,7 +270,7 @@ TEST_CASE("--replace removes the earlier run's files, finished or not, and runs 
         "another --replace clearing it (the manifest locked)",
         [](const fs::path& dir) {
             auto locks = std::make_shared<PartialLocks>(PartialLocks::take(dir, {}));
-            locks->lock_file(dir / "manifest.json");
+            REQUIRE(locks->lock_file(dir / "manifest.json"));
             return locks;
         },
         [](auto&& replace) { CHECK_THROWS_AS(replace(), OutputBusy); });

@@ -143,8 +143,9 @@ std::vector<std::string> result_names(const Config& config, bool shard)
 
 /// --replace: removes the run in `dir`, finished or stopped before it finished, so that a fresh
 /// one starts there. Only what a run writes, and only regular files (a link or a folder under one
-/// of those names is refused): the files its manifest names (or, without one, those `config`
-/// writes) and their partial files. The manifest is first renamed to its partial name, so that
+/// of those names, or their partial names, is refused): the files its manifest names (without
+/// one, points.csv, field.csv and curve.csv: the summary and the tables come after the manifest)
+/// and their partial files. The manifest is first renamed to its partial name, so that
 /// the folder no longer looks finished, and removed last: a removal stopped midway is taken up
 /// by the next --replace from it. Everything is checked first, and the partial files and the
 /// manifest are locked while the files go: a folder a process is writing (or another --replace
@@ -182,13 +183,15 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
     }
     // Every name removed below must be a regular file or absent; the manifest is locked before it
     // is read, so that a second --replace waits for none of this one's work.
-    for (const fs::path& file : {manifest_file, taken_up}) {
+    const auto check_regular = [](const fs::path& file) {
         const fs::file_status status = fs::symlink_status(file);
         if (fs::exists(status) && !fs::is_regular_file(status)) {
             throw OutputExists(file.string() + ": " + (fs::is_symlink(status) ? "a symbolic link" : "not a file") +
                                ", which no run writes: --replace removes only a run's files; move it away");
         }
-    }
+    };
+    for (const fs::path& file : {manifest_file, taken_up}) check_regular(file);
+    for (const char* name : {points_name, field_name, curve_name}) check_regular(partial_path(dir, name));
     PartialLocks locks = PartialLocks::take(dir, {points_name, field_name, curve_name});
     if ((finished || replacing) && !locks.lock_file(finished ? manifest_file : taken_up)) {
         // Gone since it was seen: another --replace has set it aside or removed it.
@@ -196,7 +199,7 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
     }
 
     const std::vector<std::string> writes = result_names(config, shard.has_value());
-    std::vector<std::string> names = writes;
+    std::vector<std::string> names{field_name, curve_name};
     if (finished) {
         Manifest manifest;
         try {
@@ -216,7 +219,7 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
         try {
             names = result_files(read_manifest(taken_up));
         } catch (const std::runtime_error&) {
-            // A run stopped while it wrote its manifest: what this config writes.
+            // A run stopped while it wrote its manifest: no summary or table yet.
         }
     }
     // A file under a name this run writes but the earlier one did not is someone else's.
@@ -229,13 +232,15 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
     }
     names.push_back(points_name);
     for (const std::string& name : names) {
-        const fs::file_status status = fs::symlink_status(dir / name);
-        if (fs::exists(status) && !fs::is_regular_file(status)) {
-            throw OutputExists((dir / name).string() + ": " +
-                               (fs::is_symlink(status) ? "a symbolic link" : "not a file") +
-                               ", which no run writes: --replace removes only a run's files; move it away");
-        }
+        check_regular(dir / name);
+        check_regular(partial_path(dir, name));
     }
+    // The summary's and the tables' partial files too (a finished run writes them after its
+    // manifest): a run still at them is busy.
+    std::vector<std::string> rest;
+    for (const std::string& name : names)
+        if (name != points_name && name != field_name && name != curve_name) rest.push_back(name);
+    PartialLocks table_locks = PartialLocks::take(dir, rest);
     const auto remove = [](const fs::path& file) {
         std::error_code error;
         if (!fs::remove(file, error) && error) {
@@ -252,6 +257,7 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
     }
     for (const std::string& name : names) remove(dir / name);
     locks.remove_all();
+    table_locks.remove_all();
     remove(taken_up);
 }
 

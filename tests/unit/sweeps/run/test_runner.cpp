@@ -208,8 +208,10 @@ TEST_CASE("--replace removes the earlier run's files, finished or not, and runs 
         run_into(earlier, dir.path(), 2);
         REQUIRE(fs::exists(dir / "by_tension.csv"));
         REQUIRE(fs::exists(dir / "field.csv"));
-        if (!finished) {  // stopped before its manifest, its points put back as a partial file
+        if (!finished) {  // stopped before its manifest (so before its summary and tables), its
+                          // points put back as a partial file
             fs::remove(dir / "manifest.json");
+            fs::remove(dir / "summary.csv");
             fs::remove(dir / "by_tension.csv");
             fs::rename(dir / "points.csv", partial_path(dir.path(), "points.csv"));
         }
@@ -249,7 +251,7 @@ TEST_CASE("--replace removes the earlier run's files, finished or not, and runs 
         CHECK(read_text(dir / "points.csv") == points);
         return extra;
     };
-    for (const char* held : {"points.csv", "field.csv"}) {
+    for (const char* held : {"points.csv", "field.csv", "summary.csv", "by_tension.csv"}) {
         refused_whole(
             std::string("busy: ") + held,
             [&](const fs::path& dir) { return std::make_shared<PartialFile>(PartialFile::create(dir, held)); },
@@ -274,6 +276,25 @@ TEST_CASE("--replace removes the earlier run's files, finished or not, and runs 
             return locks;
         },
         [](auto&& replace) { CHECK_THROWS_AS(replace(), OutputBusy); });
+    refused_whole(
+        "a link at a partial file's name",
+        [](const fs::path& dir) {
+            fs::create_symlink("elsewhere.csv", partial_path(dir, "field.csv"));
+            return 0;
+        },
+        [](auto&& replace) {
+            CHECK_THROWS_WITH_AS(replace(), doctest::Contains(".field.csv.partial: a symbolic link, which no run writes"),
+                                 OutputExists);
+        });
+    refused_whole(
+        "a folder at a partial file's name",
+        [](const fs::path& dir) {
+            fs::create_directories(partial_path(dir, "curve.csv"));
+            return 0;
+        },
+        [](auto&& replace) {
+            CHECK_THROWS_WITH_AS(replace(), doctest::Contains(".curve.csv.partial: not a file"), OutputExists);
+        });
     refused_whole(
         "a folder under the set-aside manifest's name",
         [](const fs::path& dir) {
@@ -302,6 +323,33 @@ TEST_CASE("--replace removes the earlier run's files, finished or not, and runs 
                              OutputExists);
         CHECK(fs::exists(dir / "manifest.json"));
         CHECK(read_text(dir / "by_tension.csv") == "mine\n");
+    }
+
+    // An interrupted run wrote no summary or table (they come after its manifest): a table's
+    // file there is someone else's, even when the set-aside manifest cannot be read.
+    for (const bool unreadable : {false, true}) {
+        CAPTURE(unreadable);
+        ScratchDir dir;
+        run_into(earlier, dir.path(), 2);
+        fs::remove(dir / "manifest.json");
+        fs::remove(dir / "summary.csv");
+        fs::rename(dir / "points.csv", partial_path(dir.path(), "points.csv"));
+        if (unreadable) std::ofstream(partial_path(dir.path(), "manifest.json")) << "{\"tool\":";
+        std::ofstream(dir / "by_tension.csv") << "mine\n";
+        CHECK_THROWS_WITH_AS(replace_into_config(earlier, dir.path()),
+                             doctest::Contains("by_tension.csv: the run writes a file of this name, but the earlier run did not"),
+                             OutputExists);
+        CHECK(read_text(dir / "by_tension.csv") == "mine\n");
+        CHECK(fs::exists(partial_path(dir.path(), "points.csv")));
+    }
+    // A finished run's summary and table partial files (left by one stopped while it wrote
+    // them) go with it.
+    {
+        ScratchDir dir;
+        run_into(earlier, dir.path(), 2);
+        std::ofstream(partial_path(dir.path(), "by_tension.csv")) << "half";
+        replace_into(dir.path());
+        CHECK_FALSE(fs::exists(partial_path(dir.path(), "by_tension.csv")));
     }
 
     // A shard's folder replaced without --shard, or a merge by a whole run beside its shard

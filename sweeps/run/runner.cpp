@@ -593,6 +593,17 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
         if (fs::exists(dir / "converge.csv")) {
             throw OutputExists(dir.string() + " holds a converge study (converge.csv); choose a new --out");
         }
+        // The --out of a sharded run: a whole run there would stand beside its shards' folders,
+        // and merge would refuse the folder.
+        if (!options.shard && fs::is_directory(dir)) {
+            for (const auto& entry : fs::directory_iterator(dir)) {
+                if (Shard named; entry.is_directory() && parse_shard_dir_name(entry.path().filename().string(), named)) {
+                    throw OutputExists(dir.string() + " holds the folders of a sharded run (" +
+                                       entry.path().filename().string() + "): merge them (stringbed merge " +
+                                       dir.string() + ") or choose a new --out");
+                }
+            }
+        }
         for (const std::string& name : result_names(config, options.shard.has_value())) {
             if (fs::exists(dir / name)) {
                 throw OutputExists((dir / name).string() +

@@ -352,6 +352,23 @@ TEST_CASE("--replace removes the earlier run's files, finished or not, and runs 
         CHECK_FALSE(fs::exists(partial_path(dir.path(), "by_tension.csv")));
     }
 
+    // Shard folders without a merge yet: a whole run (replacing or not) would stand beside them.
+    {
+        ScratchDir dir;
+        run_shard(earlier, dir.path(), 0, 2);
+        run_shard(earlier, dir.path(), 1, 2);
+        for (const bool replace : {false, true}) {
+            CAPTURE(replace);
+            RunOptions options;
+            options.out_dir = dir.path();
+            options.replace = replace;
+            CHECK_THROWS_WITH_AS(run_sweep(config, options),
+                                 doctest::Contains("holds the folders of a sharded run (shard-"), OutputExists);
+            CHECK_FALSE(fs::exists(dir / "points.csv"));
+        }
+        (void)merge_shards(dir.path());  // the folder is still the shards' to merge
+    }
+
     // A shard's folder replaced without --shard, or a merge by a whole run beside its shard
     // folders: refused, as a run or a merge would refuse what it left.
     ScratchDir sharded;

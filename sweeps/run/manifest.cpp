@@ -21,6 +21,14 @@
 
 namespace stringbed::sweeps {
 
+std::vector<std::string> result_files(const Config& config, bool shard) {
+    std::vector<std::string> names{"field.csv", "curve.csv"};
+    if (shard) return names;
+    names.emplace_back("summary.csv");
+    for (const TableSpec& table : config.tables) names.push_back(table.name + ".csv");
+    return names;
+}
+
 std::vector<std::string> result_files(const Manifest& manifest) {
     if (manifest.shard) return {"field.csv", "curve.csv"};  // a shard writes no tables
     std::vector<std::string> names{"field.csv", "curve.csv", "summary.csv"};

@@ -45,6 +45,11 @@ struct Manifest {
 /// not make a caller remove a file elsewhere.
 [[nodiscard]] std::vector<std::string> result_files(const Manifest& manifest);
 
+/// The files a run of `config` writes into its directory besides points.csv and manifest.json:
+/// field.csv and curve.csv, and for a whole run (not a shard's) summary.csv and the config's
+/// tables. What result_files(Manifest) reads back from the run's manifest.
+[[nodiscard]] std::vector<std::string> result_files(const Config& config, bool shard);
+
 /// The manifest as JSON text (two-space indent, trailing newline).
 [[nodiscard]] std::string manifest_text(const Manifest& manifest);
 

@@ -359,10 +359,8 @@ MergeSummary merge_shards(const fs::path& dir)
         }
         // Without a run or a merge there (neither a manifest nor a points file), a file under a
         // name the merge writes is someone else's: it would be replaced, as run refuses to.
-        std::vector<std::string> names{"field.csv", "curve.csv", "summary.csv"};
-        for (const TableSpec& table : config.tables) names.push_back(table.name + ".csv");
-        for (const std::string& name : points ? std::vector<std::string>{} : names) {
-            if (fs::exists(dir / name)) {
+        for (const std::string& name : result_files(config, false)) {
+            if (!points && fs::exists(dir / name)) {
                 throw MergeError((dir / name).string() +
                                  ": the merge writes a file of this name, but the folder holds no run or merge; "
                                  "move the file away or merge the shards in a folder of their own");

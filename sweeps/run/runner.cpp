@@ -127,18 +127,36 @@ FolderNames folder_names(const fs::path& dir)
     return {std::move(itself), std::move(parent)};
 }
 
-/// The files a run of `config` writes into its directory besides points.csv and manifest.json:
-/// field.csv and curve.csv, and for a whole run summary.csv and the config's tables.
-std::vector<std::string> result_names(const Config& config, bool shard)
+/// A whole run of `config` (not a shard's) into `dir` beside what it must not stand beside: a
+/// converge study (converge.csv), or the folders of a sharded run, whose merge would then refuse
+/// the folder. `shard` set: a shard's run, which only the study refuses.
+void refuse_beside_other_results(const fs::path& dir, const std::optional<Shard>& shard)
 {
-    std::vector<std::string> names{field_name, curve_name};
-    if (!shard) {
-        names.emplace_back("summary.csv");
-        for (const TableSpec& table : config.tables) {
-            names.push_back(table.name + ".csv");
+    if (fs::exists(dir / "converge.csv")) {
+        throw OutputExists(dir.string() + " holds a converge study (converge.csv); choose a new --out");
+    }
+    if (shard || !fs::is_directory(dir)) {
+        return;
+    }
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        if (Shard named; entry.is_directory() && parse_shard_dir_name(entry.path().filename().string(), named)) {
+            throw OutputExists(dir.string() + " holds the folders of a sharded run (" +
+                               entry.path().filename().string() + "): merge them (stringbed merge " + dir.string() +
+                               ") or choose a new --out");
         }
     }
-    return names;
+}
+
+/// Refuses a folder whose finished run (its `manifest`) is of another shard, or of a shard where
+/// `shard` is the whole sweep (or the other way round), than the one about to run there.
+void refuse_other_run(const fs::path& dir, const Manifest& manifest, const std::optional<Shard>& shard)
+{
+    if (manifest.shard == shard) {
+        return;
+    }
+    const auto run_of = [](const std::optional<Shard>& s) { return s ? "shard " + s->spec() : "the whole sweep"; };
+    throw OutputExists(dir.string() + " holds a finished run of " + run_of(manifest.shard) + ", not of " +
+                       run_of(shard) + "; choose a new --out");
 }
 
 /// --replace: removes the run in `dir`, finished or stopped before it finished, so that a fresh
@@ -168,19 +186,7 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
         throw OutputExists(dir.string() + " is the folder of shard " + named.spec() + "; replace it with --shard " +
                            named.spec() + " --out " + folder_names(dir).parent.string() + " --replace");
     }
-    if (!shard) {
-        for (const auto& entry : fs::directory_iterator(dir)) {
-            if (Shard named; entry.is_directory() && parse_shard_dir_name(entry.path().filename().string(), named)) {
-                throw OutputExists(dir.string() + " holds the folders of a sharded run (" +
-                                   entry.path().filename().string() +
-                                   "): replaced by a run of the whole sweep, they would be left beside it; choose a "
-                                   "new --out");
-            }
-        }
-    }
-    if (fs::exists(dir / "converge.csv")) {
-        throw OutputExists(dir.string() + " holds a converge study (converge.csv); choose a new --out");
-    }
+    refuse_beside_other_results(dir, shard);  // as the run would after the removal: refused before it
     // Every name removed below must be a regular file or absent; the manifest is locked before it
     // is read, so that a second --replace waits for none of this one's work.
     const auto check_regular = [](const fs::path& file) {
@@ -198,7 +204,7 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
         throw OutputBusy(dir.string() + ": another stringbed process is clearing this directory");
     }
 
-    const std::vector<std::string> writes = result_names(config, shard.has_value());
+    const std::vector<std::string> writes = result_files(config, shard.has_value());
     std::vector<std::string> names{field_name, curve_name};
     if (finished) {
         Manifest manifest;
@@ -209,11 +215,7 @@ void remove_earlier_run(const fs::path& dir, const Config& config, const std::op
                                "; --replace removes only the files a manifest names: remove the run by hand or "
                                "choose a new --out");
         }
-        const auto run_of = [](const std::optional<Shard>& s) { return s ? "shard " + s->spec() : "the whole sweep"; };
-        if (manifest.shard != shard) {
-            throw OutputExists(dir.string() + " holds a finished run of " + run_of(manifest.shard) + ", not of " +
-                               run_of(shard) + "; choose a new --out");
-        }
+        refuse_other_run(dir, manifest, shard);
         names = result_files(manifest);
     } else if (replacing) {
         try {
@@ -589,22 +591,8 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
     // Without a run there, a file under a name the run writes is someone else's: the run would
     // overwrite it, or leave it beside its results as if it were one of them.
     if (!finished && !partial && !loose) {
-        // A converge study's folder: the run's results would stand beside the study.
-        if (fs::exists(dir / "converge.csv")) {
-            throw OutputExists(dir.string() + " holds a converge study (converge.csv); choose a new --out");
-        }
-        // The --out of a sharded run: a whole run there would stand beside its shards' folders,
-        // and merge would refuse the folder.
-        if (!options.shard && fs::is_directory(dir)) {
-            for (const auto& entry : fs::directory_iterator(dir)) {
-                if (Shard named; entry.is_directory() && parse_shard_dir_name(entry.path().filename().string(), named)) {
-                    throw OutputExists(dir.string() + " holds the folders of a sharded run (" +
-                                       entry.path().filename().string() + "): merge them (stringbed merge " +
-                                       dir.string() + ") or choose a new --out");
-                }
-            }
-        }
-        for (const std::string& name : result_names(config, options.shard.has_value())) {
+        refuse_beside_other_results(dir, options.shard);
+        for (const std::string& name : result_files(config, options.shard.has_value())) {
             if (fs::exists(dir / name)) {
                 throw OutputExists((dir / name).string() +
                                    ": the run writes a file of this name, but the folder holds no run; move the "
@@ -624,11 +612,7 @@ RunSummary run_sweep(const Config& config, const RunOptions& options)
                                " of a sweep, finished: merge it with the others (stringbed merge " +
                                folder_names(dir).parent.string() + "), or choose a new --out");
         }
-        if (manifest.shard != options.shard) {
-            const auto run_of = [](const std::optional<Shard>& s) { return s ? "shard " + s->spec() : "the whole sweep"; };
-            throw OutputExists(dir.string() + " holds a finished run of " + run_of(manifest.shard) + ", not of " +
-                               run_of(options.shard) + "; choose a new --out");
-        }
+        refuse_other_run(dir, manifest, options.shard);
         if (manifest.config_hash != config.hash) {
             throw OutputExists(dir.string() + " holds a finished run of another config (hash " +
                                manifest.config_hash + ", this config " + config.hash +

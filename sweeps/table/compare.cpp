@@ -10,7 +10,6 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -166,10 +165,10 @@ bool within(double difference, double magnitude, double relative, double rtol, d
 }
 
 /// How a column compares (`own`: of one of the tool's own files, own_file): integer when it is a
-/// count of such a file;
-/// else, when every non-empty cell of both files is a number, a number column, unless it is none
-/// of the own files' number columns, has no tolerance of its own (`tolerance_given`) and every
-/// cell is a whole number (a table of counts, a swept count): then integer. Text otherwise.
+/// count of such a file; else, when every non-empty cell of both files is a number, a number
+/// column, unless it is none of the own files' number columns, has no tolerance of its own
+/// (`tolerance_given`) and every cell is a whole number (a table of counts, a swept count): then
+/// integer. Text otherwise.
 Kind kind_of(bool own, std::string_view name, const Table& a, std::size_t column_a, const Table& b,
              std::size_t column_b, bool tolerance_given)
 {
@@ -281,8 +280,6 @@ bool cells_equal(const std::string& a, const std::string& b, Kind kind, double r
         }
         return false;
     }
-    const auto x = parse_double(a);
-    const auto y = parse_double(b);
     if (const auto i = decimal_integer(a), j = decimal_integer(b); i && j) {
         // Two whole numbers: the relative difference from their digits, which beyond 2^53 can
         // read as one double (and beyond 1e308 as none).
@@ -296,6 +293,8 @@ bool cells_equal(const std::string& a, const std::string& b, Kind kind, double r
         relative = scientific(gap.relative);
         return false;
     }
+    const auto x = parse_double(a);
+    const auto y = parse_double(b);
     if (!x || !y) {
         return false;
     }
@@ -357,8 +356,6 @@ std::vector<std::string> file_header(const std::filesystem::path& path)
     return header;
 }
 
-/// Refuses a tolerance for a column that none of `files` has: a typo, not a looser check. Before
-/// anything is compared, so that no difference is printed first.
 /// Each file to compare, and whether it counts as one of the tool's own (own_file): in a pair of
 /// single files, only when both have that name, so that A against B judges as B against A.
 struct Compared {
@@ -366,6 +363,9 @@ struct Compared {
     bool own;
 };
 
+/// Refuses a tolerance for a column that none of `files` has (a typo, not a looser check) or that
+/// every file holding it has as a count. Before anything is compared, so that no difference is
+/// printed first.
 void check_tolerance_columns(const CompareOptions& options, const std::vector<Compared>& files)
 {
     std::set<std::string> columns;    // of every file
